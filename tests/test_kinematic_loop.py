@@ -1,0 +1,79 @@
+"""The kinematic closed loop of eqs. (1)-(4): Propositions 1 and 2 and the separation rule."""
+
+import math
+
+import control
+import numpy as np
+import pytest
+from kin_helpers import run_kinematic
+
+from tracker.kinematic import inner_loop_tf
+from tracker.loop import Rates
+
+
+@pytest.mark.parametrize("order, zeta", [(1, 0.7), (2, 0.5), (2, 0.7), (2, 1.0)])
+def test_inner_loop_has_the_requested_bandwidth(order, zeta):
+    g = inner_loop_tf(0.3, order, zeta)
+    half_power_db = -20 * math.log10(math.sqrt(2))  # -3.01 dB: |G| = 1/sqrt(2)
+    assert control.bandwidth(g, dbdrop=half_power_db) == pytest.approx(0.3 * 2 * math.pi, rel=1e-6)
+    assert control.dcgain(g) == pytest.approx(1.0)
+
+
+def pos_err(c):
+    return np.hypot(c["x_e_true_m"], c["y_e_true_m"])
+
+
+def test_proposition_1_converges_from_a_large_unsaturated_error():
+    c = run_kinematic(
+        kx=0.2, ky=0.004, bv_hz=0.5, bpsi_hz=0.5, omega_r_radps=0.0,
+        err0=(200.0, 150.0, 0.5), duration_s=300.0,
+    )  # fmt: skip
+    e = pos_err(c)
+    assert e[0] == pytest.approx(250.0)
+    assert e[-1] < 0.05
+    assert abs(c["psi_e_true_rad"][-1]) < 1e-3
+    assert c["v_cmd_mps"].min() > 1.0  # never clipped: the envelope is wide
+
+
+@pytest.mark.parametrize("order", [1, 2])
+@pytest.mark.parametrize("err0", [(20.0, 20.0, 0.1), (-30.0, 10.0, -0.1)])
+def test_proposition_2_error_stays_under_the_exponential_bound(order, err0):
+    kx, ky, v = 0.3, 0.01, 25.0
+    k = min(kx, ky * v)  # eq. (21)
+    # inner loops 10x faster than the outer loops
+    c = run_kinematic(
+        kx=kx, ky=ky, bv_hz=10 * kx / (2 * math.pi), bpsi_hz=10 * ky * v / (2 * math.pi),
+        omega_r_radps=0.0, err0=err0, duration_s=40.0, order=order,
+    )  # fmt: skip
+    e = pos_err(c)
+    bound = e[0] * np.exp(-k * c["t_s"])
+    assert np.all(e <= 1.2 * bound)
+    assert e[-1] < 0.01 * e[0]
+
+
+def test_on_the_circle_a_lagging_heading_loop_leaves_the_predicted_cross_track_offset():
+    # first-order heading loop: psi lags a ramp by omega_r / B_psi, so atan(k_y y_e) ~ that lag
+    ky, bpsi_hz = 0.005, 0.2
+    c = run_kinematic(kx=0.2, ky=ky, bv_hz=0.3, bpsi_hz=bpsi_hz, duration_s=300.0)
+    predicted = math.tan(0.05 / (2 * math.pi * bpsi_hz)) / ky
+    assert np.mean(c["y_e_true_m"][-500:]) == pytest.approx(predicted, rel=0.05)
+
+
+def test_separation_rule_matters_gains_far_above_the_bounds_oscillate_or_diverge():
+    # slow second-order heading loop: B_psi = 0.05 Hz -> k_y_max = 0.0025 1/m
+    common = dict(kx=0.3, bv_hz=0.3, bpsi_hz=0.05, order=2, zeta=0.5, omega_r_radps=0.0)
+    ok = run_kinematic(ky=0.002, duration_s=300.0, **common)
+    bad = run_kinematic(ky=0.02, duration_s=300.0, **common)
+    assert pos_err(ok)[-500:].max() < 0.01
+    late_bad = pos_err(bad)[-500:]
+    assert late_bad.max() > pos_err(bad)[0]  # grows beyond the initial error
+    assert np.ptp(bad["y_e_true_m"][-500:]) > 50.0  # and keeps oscillating
+
+
+def test_rates_that_do_not_divide_are_rejected():
+    with pytest.raises(ValueError, match="fc_hz"):
+        Rates(sim_hz=120.0, fc_hz=7.0, fs_hz=7.0)
+    with pytest.raises(ValueError, match="fs_hz / fc_hz"):
+        Rates(sim_hz=120.0, fc_hz=10.0, fs_hz=15.0)
+    r = Rates(sim_hz=120.0, fc_hz=5.0, fs_hz=40.0)
+    assert (r.ticks_per_control, r.gen_steps_per_control) == (24, 8)

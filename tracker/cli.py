@@ -1,0 +1,98 @@
+"""The ``uavtrack-sim`` command line.
+
+``uavtrack-sim scenario.yaml`` is short for ``uavtrack-sim run scenario.yaml``. Every user
+error ends in one line on stderr and exit status 2, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable, Sequence
+
+EXIT_USAGE = 2
+
+
+class UserError(Exception):
+    """An error the user can fix (bad input, untrimmable point): printed as one line."""
+
+
+def _cmd_design(args: argparse.Namespace) -> int:
+    from tracker.design import design_gains
+
+    try:
+        d = design_gains(
+            args.airspeed_bw_hz,
+            args.heading_bw_hz,
+            args.vr_mps,
+            kx=args.kx,
+            ky=args.ky,
+            fc_hz=args.fc_hz,
+            fs_hz=args.fs_hz,
+            omega_r_max_radps=args.omega_r_max_radps,
+            separation=args.separation,
+            sampling_factor=args.sampling_factor,
+            fraction=args.fraction,
+        )
+    except ValueError as exc:
+        raise UserError(str(exc)) from None
+    if args.json:
+        print(json.dumps(d.as_dict(), indent=2))
+    else:
+        from tracker.report_text import design_table
+
+        print(design_table(d))
+    return 0
+
+
+def _add_design(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("design", help="tracking gains and control rate from bandwidths, eqs. 26-28")
+    p.add_argument("--airspeed-bw-hz", type=float, required=True, help="B_v of the autopilot, Hz")
+    p.add_argument("--heading-bw-hz", type=float, required=True, help="B_psi, Hz")
+    p.add_argument("--vr-mps", type=float, required=True, help="reference airspeed V_r, m/s")
+    p.add_argument("--kx", type=float, help="proposed k_x, 1/s (default: a fraction of the bound)")
+    p.add_argument("--ky", type=float, help="proposed k_y, 1/m (default: a fraction of the bound)")
+    p.add_argument("--fc-hz", type=float, help="proposed control rate f_c, Hz")
+    p.add_argument("--fs-hz", type=float, help="proposed generator rate f_s, Hz")
+    p.add_argument("--omega-r-max-radps", type=float, default=0.0, help="max |omega_r|, rad/s")
+    p.add_argument("--separation", type=float, default=5.0, help="loop separation factor (5)")
+    p.add_argument("--sampling-factor", type=float, default=30.0, help="eq. 28 factor (30)")
+    p.add_argument("--fraction", type=float, default=0.5, help="auto gains: fraction of bound")
+    p.add_argument("--json", action="store_true", help="print a JSON object")
+    p.set_defaults(func=_cmd_design)
+
+
+ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [_add_design]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="uavtrack-sim",
+        description="Trajectory tracking testbench for fixed-wing UAVs (Low, IEEE CCA 2010).",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for add in ADDERS:
+        add(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser()
+    commands = set(parser._subparsers._group_actions[0].choices)  # type: ignore[union-attr]
+    if argv and argv[0] not in commands and not argv[0].startswith("-"):
+        argv.insert(0, "run")  # `uavtrack-sim scenario.yaml`
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return EXIT_USAGE
+    try:
+        return int(args.func(args) or 0)
+    except UserError as exc:
+        print(f"uavtrack-sim: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,141 @@
+"""The kinematic aircraft of eqs. (1)-(4): a unicycle whose airspeed and heading follow their
+commands through stable inner-loop transfer functions Gv(s), Gpsi(s) (python-control).
+
+It is the simulator's first "aircraft" (``aircraft: kinematic``): the whole outer loop can be
+exercised without JSBSim. The inner loops are discretised exactly (zero-order hold) at the sim
+step; the commands are held between control samples, so the discretisation is exact.
+"""
+
+from __future__ import annotations
+
+import math
+
+import control
+import numpy as np
+
+from tracker.angles import wrap_pi
+from tracker.messages import AircraftState, AutopilotCommand
+
+NAN = float("nan")
+
+
+def second_order_wn_radps(bandwidth_radps: float, zeta: float) -> float:
+    """Natural frequency of wn^2/(s^2 + 2 zeta wn s + wn^2) with the given -3 dB bandwidth."""
+    z2 = zeta * zeta
+    return bandwidth_radps / math.sqrt(1.0 - 2.0 * z2 + math.sqrt(4.0 * z2 * z2 - 4.0 * z2 + 2.0))
+
+
+def inner_loop_tf(
+    bandwidth_hz: float, order: int = 1, zeta: float = 0.7, delay_s: float = 0.0
+) -> control.TransferFunction:
+    """A unit-DC-gain inner loop with the given -3 dB bandwidth (Hz).
+
+    order 1: 1/(s/w + 1);  order 2: wn^2/(s^2 + 2 zeta wn s + wn^2). A delay is added as a
+    3rd-order Pade approximant (it does not change the gain, so the bandwidth stays that of
+    the rational part).
+    """
+    if not bandwidth_hz > 0:
+        raise ValueError(f"inner-loop bandwidth must be positive, got {bandwidth_hz}")
+    w = 2.0 * math.pi * bandwidth_hz
+    if order == 1:
+        g = control.tf([w], [1.0, w])
+    elif order == 2:
+        wn = second_order_wn_radps(w, zeta)
+        g = control.tf([wn * wn], [1.0, 2.0 * zeta * wn, wn * wn])
+    else:
+        raise ValueError(f"inner-loop order must be 1 or 2, got {order}")
+    if delay_s > 0:
+        num, den = control.pade(delay_s, 3)
+        g = g * control.tf(num, den)
+    return g
+
+
+class DiscreteLoop:
+    """A SISO LTI system stepped exactly at dt with its input held (ZOH)."""
+
+    def __init__(self, g: control.TransferFunction, dt_s: float):
+        sysd = control.c2d(control.ss(g), dt_s, method="zoh")
+        self.a = np.asarray(sysd.A, dtype=float)
+        self.b = np.asarray(sysd.B, dtype=float).ravel()
+        self.c = np.asarray(sysd.C, dtype=float).ravel()
+        self.d = float(np.asarray(sysd.D).ravel()[0])
+        n = self.a.shape[0]
+        # steady state for a constant input u: x = (I - A)^-1 B u
+        self._xss_per_u = np.linalg.solve(np.eye(n) - self.a, self.b)
+        self.x = np.zeros(n)
+
+    def settle_at(self, u: float) -> float:
+        self.x = self._xss_per_u * u
+        return self.output(u)
+
+    def output(self, u: float) -> float:
+        return float(self.c @ self.x + self.d * u)
+
+    def step(self, u: float) -> float:
+        """Advance one step with input u held; return the output at the new instant."""
+        self.x = self.a @ self.x + self.b * u
+        return self.output(u)
+
+
+class KinematicAircraft:
+    """Eqs. (1)-(4): x' = V cos psi, y' = V sin psi, V = Gv Vc, psi = Gpsi psic.
+
+    Altitude is held exactly at its command (the paper's altitude autopilot). Position is
+    integrated with the trapezoidal rule over each step.
+    """
+
+    def __init__(self, gv: control.TransferFunction, gpsi: control.TransferFunction, dt_s: float):
+        self.dt_s = dt_s
+        self._v = DiscreteLoop(gv, dt_s)
+        self._psi = DiscreteLoop(gpsi, dt_s)
+        self.k = 0
+        self._x_m = self._y_m = self._h_m = 0.0
+        self._v_mps = self._psi_rad = 0.0
+
+    def reset(
+        self, x_m: float, y_m: float, psi_rad: float, airspeed_mps: float, altitude_m: float
+    ) -> AircraftState:
+        self.k = 0
+        self._x_m, self._y_m, self._h_m = x_m, y_m, altitude_m
+        self._v_mps = self._v.settle_at(airspeed_mps)
+        self._psi_rad = self._psi.settle_at(psi_rad)
+        return self.state()
+
+    def step(self, cmd: AutopilotCommand) -> AircraftState:
+        v0, psi0 = self._v_mps, self._psi_rad
+        self._v_mps = self._v.step(cmd.airspeed_mps)
+        self._psi_rad = self._psi.step(cmd.heading_rad)
+        half = 0.5 * self.dt_s
+        self._x_m += half * (v0 * math.cos(psi0) + self._v_mps * math.cos(self._psi_rad))
+        self._y_m += half * (v0 * math.sin(psi0) + self._v_mps * math.sin(self._psi_rad))
+        self._h_m = cmd.altitude_m
+        self.k += 1
+        return self.state()
+
+    def state(self) -> AircraftState:
+        v, psi = self._v_mps, self._psi_rad
+        vn, ve = v * math.cos(psi), v * math.sin(psi)
+        return AircraftState(
+            t_s=self.k * self.dt_s,
+            x_m=self._x_m,
+            y_m=self._y_m,
+            altitude_m=self._h_m,
+            airspeed_mps=v,
+            ground_speed_mps=abs(v),
+            v_north_mps=vn,
+            v_east_mps=ve,
+            v_down_mps=0.0,
+            phi_rad=NAN,
+            theta_rad=NAN,
+            psi_rad=wrap_pi(psi),
+            p_radps=NAN,
+            q_radps=NAN,
+            r_radps=NAN,
+            alpha_rad=NAN,
+            beta_rad=NAN,
+            throttle_norm=NAN,
+            elevator_norm=NAN,
+            aileron_norm=NAN,
+            rudder_norm=NAN,
+            motor_current_a=NAN,
+        )

@@ -1,0 +1,169 @@
+"""The closed loop on one integer tick clock.
+
+Per tick: plant state -> (every f_c) sensor -> reference -> tracking law -> command held ->
+aircraft (inner loops + plant) step. Observers only watch. t_k = k / f_sim, never t += dt.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Protocol
+
+from tracker.error import tracking_error
+from tracker.generator import ReferenceGenerator
+from tracker.law import Envelope, Gains, TrackingLaw
+from tracker.messages import (
+    AircraftState,
+    AutopilotCommand,
+    PoseMeasurement,
+    ReferencePose,
+    TrackerSample,
+)
+from tracker.sensors import PoseSensor
+
+RATE_RTOL = 1e-9
+
+
+def integer_ratio(num_hz: float, den_hz: float, what: str) -> int:
+    """num/den as an integer >= 1, or ValueError naming ``what``."""
+    ratio = num_hz / den_hz
+    n = round(ratio)
+    if n < 1 or abs(ratio - n) > RATE_RTOL * max(1.0, ratio):
+        raise ValueError(f"{what}: {num_hz:g} Hz / {den_hz:g} Hz = {ratio:.6g} is not an integer")
+    return n
+
+
+@dataclass(frozen=True)
+class Rates:
+    """Sim, control (f_c) and generator (f_s) rates; all integer divisions of the sim rate."""
+
+    sim_hz: float = 120.0
+    fc_hz: float = 5.0
+    fs_hz: float = 5.0
+
+    def __post_init__(self) -> None:
+        for name in ("sim_hz", "fc_hz", "fs_hz"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"{name} must be positive, got {getattr(self, name)}")
+        integer_ratio(self.sim_hz, self.fc_hz, "sim_hz / fc_hz")
+        integer_ratio(self.sim_hz, self.fs_hz, "sim_hz / fs_hz")
+        integer_ratio(self.fs_hz, self.fc_hz, "fs_hz / fc_hz (eq. 29)")
+
+    @property
+    def dt_s(self) -> float:
+        return 1.0 / self.sim_hz
+
+    @property
+    def ticks_per_control(self) -> int:
+        return integer_ratio(self.sim_hz, self.fc_hz, "sim_hz / fc_hz")
+
+    @property
+    def gen_steps_per_control(self) -> int:
+        return integer_ratio(self.fs_hz, self.fc_hz, "fs_hz / fc_hz")
+
+
+class Aircraft(Protocol):
+    """commands -> state. The kinematic aircraft and JSBSim + autopilot both implement it."""
+
+    dt_s: float
+
+    def step(self, cmd: AutopilotCommand) -> AircraftState: ...
+
+
+class Observer(Protocol):
+    def on_control(self, sample: TrackerSample) -> None: ...
+
+    def on_tick(self, k: int, state: AircraftState, cmd: AutopilotCommand) -> None: ...
+
+
+def tracker_sample(
+    ref: ReferencePose,
+    meas: PoseMeasurement,
+    state: AircraftState,
+    law_out,
+    gains: Gains,
+) -> TrackerSample:
+    """Assemble the ``/tracker`` record: the law's view and the truth at the same instant."""
+    true_err = tracking_error(ref, PoseMeasurement(state.x_m, state.y_m, state.psi_rad))
+    e = law_out.error
+    return TrackerSample(
+        t_s=ref.t_s,
+        x_r_m=ref.x_m,
+        y_r_m=ref.y_m,
+        psi_r_rad=ref.psi_rad,
+        v_r_mps=ref.v_mps,
+        omega_r_radps=ref.omega_radps,
+        x_meas_m=meas.x_m,
+        y_meas_m=meas.y_m,
+        psi_meas_rad=meas.psi_rad,
+        x_m=state.x_m,
+        y_m=state.y_m,
+        psi_rad=state.psi_rad,
+        x_e_m=e.x_e_m,
+        y_e_m=e.y_e_m,
+        psi_e_rad=e.psi_e_rad,
+        x_e_true_m=true_err.x_e_m,
+        y_e_true_m=true_err.y_e_m,
+        psi_e_true_rad=true_err.psi_e_rad,
+        v_cmd_mps=law_out.v_cmd_mps,
+        v_cmd_unsat_mps=law_out.v_cmd_unsat_mps,
+        psi_cmd_rad=law_out.psi_cmd_rad,
+        k_x=gains.k_x,
+        k_y=gains.k_y,
+    )
+
+
+@dataclass(frozen=True)
+class LoopConfig:
+    rates: Rates
+    gains: Gains
+    envelope: Envelope
+    altitude_cmd_m: float
+    turn_rate_feedforward: bool = False
+
+
+def run_loop(
+    aircraft: Aircraft,
+    initial_state: AircraftState,
+    generator: ReferenceGenerator,
+    sensor: PoseSensor,
+    law: TrackingLaw,
+    cfg: LoopConfig,
+    n_ticks: int,
+    observers: Sequence[Observer] = (),
+) -> AircraftState:
+    """Run ticks 0..n_ticks (the state at tick n_ticks is observed, not stepped past).
+
+    The generator must be at tick 0; it is advanced f_s/f_c steps per control sample so every
+    reference pose is aligned with a control sample (eq. 29). Exceptions from the aircraft
+    (divergence) propagate after the observers have seen everything up to that tick.
+    """
+    n_c = cfg.rates.ticks_per_control
+    n_g = cfg.rates.gen_steps_per_control
+    state = initial_state
+    # the first heading command is taken on the branch nearest the aircraft's own heading
+    psi_cmd_prev: float | None = initial_state.psi_rad
+    cmd: AutopilotCommand | None = None
+    ref = generator.pose()
+    for k in range(n_ticks + 1):
+        if k % n_c == 0:
+            if k > 0:
+                ref = generator.advance(n_g)
+            meas = sensor.measure(state)
+            out = law(ref, meas, cfg.gains, cfg.envelope, psi_cmd_prev)
+            psi_cmd_prev = out.psi_cmd_rad
+            cmd = AutopilotCommand(
+                airspeed_mps=out.v_cmd_mps,
+                heading_rad=out.psi_cmd_rad,
+                altitude_m=cfg.altitude_cmd_m,
+                turn_rate_ff_radps=ref.omega_radps if cfg.turn_rate_feedforward else 0.0,
+            )
+            sample = tracker_sample(ref, meas, state, out, cfg.gains)
+            for obs in observers:
+                obs.on_control(sample)
+        for obs in observers:
+            obs.on_tick(k, state, cmd)
+        if k < n_ticks:
+            state = aircraft.step(cmd)
+    return state

@@ -1,0 +1,110 @@
+"""One typed message per interface (frozen dataclasses, SI units, radians).
+
+Frames: x north, y east in metres from the scenario origin; heading psi clockwise from north,
+exactly the paper's eqs. (1)-(2).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True, slots=True)
+class ReferencePose:
+    """A sample of the reference trajectory, eqs. (5)-(7)."""
+
+    t_s: float
+    x_m: float
+    y_m: float
+    psi_rad: float  # unwrapped (continuous over laps)
+    v_mps: float
+    omega_radps: float
+
+
+@dataclass(frozen=True, slots=True)
+class PoseMeasurement:
+    """What the tracker sees of the aircraft: a (possibly noisy) horizontal pose."""
+
+    x_m: float
+    y_m: float
+    psi_rad: float
+
+
+@dataclass(frozen=True, slots=True)
+class TrackingError:
+    """Tracking error in the UAV body frame, eq. (8)."""
+
+    x_e_m: float  # along-track
+    y_e_m: float  # cross-track
+    psi_e_rad: float  # heading error, wrapped to [-pi, pi)
+
+
+@dataclass(frozen=True, slots=True)
+class AutopilotCommand:
+    """What the outer loop sends to the inner loops (the paper's accessible inputs Vc, psic).
+
+    ``turn_rate_ff_radps`` is an optional reference turn-rate feedforward; 0 reproduces the
+    paper's interface, where only Vc and psic reach the autopilot.
+    """
+
+    airspeed_mps: float
+    heading_rad: float  # continuous (unwrapped)
+    altitude_m: float
+    turn_rate_ff_radps: float = 0.0
+
+
+@dataclass(frozen=True, slots=True)
+class AircraftState:
+    """Aircraft state in SI. Fields a plant does not model are NaN."""
+
+    t_s: float
+    x_m: float  # north
+    y_m: float  # east
+    altitude_m: float
+    airspeed_mps: float
+    ground_speed_mps: float
+    v_north_mps: float
+    v_east_mps: float
+    v_down_mps: float
+    phi_rad: float
+    theta_rad: float
+    psi_rad: float  # wrapped to [-pi, pi)
+    p_radps: float
+    q_radps: float
+    r_radps: float
+    alpha_rad: float
+    beta_rad: float
+    throttle_norm: float
+    elevator_norm: float
+    aileron_norm: float
+    rudder_norm: float
+    motor_current_a: float
+
+
+@dataclass(frozen=True, slots=True)
+class TrackerSample:
+    """One control sample of the outer loop: the ``/tracker`` log message, field for field."""
+
+    t_s: float
+    x_r_m: float
+    y_r_m: float
+    psi_r_rad: float
+    v_r_mps: float
+    omega_r_radps: float
+    x_meas_m: float
+    y_meas_m: float
+    psi_meas_rad: float
+    x_m: float
+    y_m: float
+    psi_rad: float
+    x_e_m: float
+    y_e_m: float
+    psi_e_rad: float
+    x_e_true_m: float
+    y_e_true_m: float
+    psi_e_true_rad: float
+    v_cmd_mps: float
+    v_cmd_unsat_mps: float
+    psi_cmd_rad: float
+    k_x: float
+    k_y: float

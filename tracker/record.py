@@ -1,0 +1,92 @@
+"""In-memory recorder of control samples, and the run metrics computed from them."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, fields
+
+import numpy as np
+
+from tracker.messages import AircraftState, AutopilotCommand, TrackerSample
+
+TRACKER_FIELDS = tuple(f.name for f in fields(TrackerSample))
+CONVERGED_POS_ERR_M = 10.0
+
+
+class Recorder:
+    """Keeps every control sample plus the aircraft state at the control instants.
+
+    Memory is O(duration * f_c) (25 000 samples for 5000 s at 5 Hz): small.
+    """
+
+    def __init__(self, ticks_per_control: int):
+        self._n_c = ticks_per_control
+        self.samples: list[TrackerSample] = []
+        self.airspeed_mps: list[float] = []
+        self.altitude_m: list[float] = []
+
+    def on_control(self, sample: TrackerSample) -> None:
+        self.samples.append(sample)
+
+    def on_tick(self, k: int, state: AircraftState, cmd: AutopilotCommand) -> None:
+        if k % self._n_c == 0:
+            self.airspeed_mps.append(state.airspeed_mps)
+            self.altitude_m.append(state.altitude_m)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """Column arrays keyed by the ``/tracker`` field names, plus airspeed and altitude."""
+        cols = {name: np.array([getattr(s, name) for s in self.samples]) for name in TRACKER_FIELDS}
+        n = len(self.samples)
+        cols["airspeed_mps"] = np.array(self.airspeed_mps[:n])
+        cols["altitude_m"] = np.array(self.altitude_m[:n])
+        return cols
+
+
+@dataclass(frozen=True)
+class Metrics:
+    """Run metrics over t >= t_settle_s (true errors), as in ``summary.json``."""
+
+    t_settle_s: float
+    rms_pos_err_m: float
+    rms_xe_m: float
+    rms_ye_m: float
+    rms_psie_rad: float
+    max_pos_err_m: float
+    mean_ye_m: float
+    time_to_converge_s: float | None  # None: never stays below 10 m
+    vc_saturated_frac: float
+    n_samples: int
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def _rms(a: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(a * a))) if a.size else math.nan
+
+
+def compute_metrics(cols: dict[str, np.ndarray], t_settle_s: float = 100.0) -> Metrics:
+    t = cols["t_s"]
+    xe, ye, pe = cols["x_e_true_m"], cols["y_e_true_m"], cols["psi_e_true_rad"]
+    pos = np.hypot(xe, ye)
+    w = t >= t_settle_s
+    above = np.nonzero(pos >= CONVERGED_POS_ERR_M)[0]
+    if above.size == 0:
+        t_conv = float(t[0]) if t.size else None
+    elif above[-1] + 1 < t.size:
+        t_conv = float(t[above[-1] + 1])
+    else:
+        t_conv = None
+    sat = cols["v_cmd_mps"][w] != cols["v_cmd_unsat_mps"][w]
+    return Metrics(
+        t_settle_s=t_settle_s,
+        rms_pos_err_m=_rms(pos[w]),
+        rms_xe_m=_rms(xe[w]),
+        rms_ye_m=_rms(ye[w]),
+        rms_psie_rad=_rms(pe[w]),
+        max_pos_err_m=float(pos[w].max()) if w.any() else math.nan,
+        mean_ye_m=float(ye[w].mean()) if w.any() else math.nan,
+        time_to_converge_s=t_conv,
+        vc_saturated_frac=float(sat.mean()) if sat.size else math.nan,
+        n_samples=int(w.sum()),
+    )

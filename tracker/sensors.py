@@ -1,0 +1,73 @@
+"""Pose sensors: GPS position and heading with white Gaussian noise and optional bias.
+
+Each noise source draws from its own ``numpy.random.Generator`` (split from the run's root seed
+by the caller), so changing one channel's noise never changes another's realisation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from tracker.messages import AircraftState, PoseMeasurement
+
+
+@dataclass(frozen=True)
+class NoiseSpec:
+    """Standard deviations and biases of the pose measurement (SI, radians)."""
+
+    sigma_x_m: float = 0.0
+    sigma_y_m: float = 0.0
+    sigma_psi_rad: float = 0.0
+    bias_x_m: float = 0.0
+    bias_y_m: float = 0.0
+    bias_psi_rad: float = 0.0
+
+
+class PoseSensor:
+    """Measures (x, y, psi). A GPS fix is taken every ``gps_every`` calls and held between.
+
+    The caller queries it once per control sample; ``gps_every = fc / f_gps`` (an integer).
+    """
+
+    def __init__(
+        self,
+        noise: NoiseSpec,
+        gps_rng: np.random.Generator,
+        heading_rng: np.random.Generator,
+        gps_every: int = 1,
+    ):
+        if gps_every < 1:
+            raise ValueError(f"gps_every must be >= 1, got {gps_every}")
+        self.noise = noise
+        self._gps_rng = gps_rng
+        self._heading_rng = heading_rng
+        self._gps_every = gps_every
+        self._calls = 0
+        self._fix: tuple[float, float] = (0.0, 0.0)
+
+    def measure(self, state: AircraftState) -> PoseMeasurement:
+        n = self.noise
+        if self._calls % self._gps_every == 0:
+            ex, ey = self._gps_rng.standard_normal(2)
+            self._fix = (
+                state.x_m + n.bias_x_m + n.sigma_x_m * ex,
+                state.y_m + n.bias_y_m + n.sigma_y_m * ey,
+            )
+        self._calls += 1
+        epsi = self._heading_rng.standard_normal()
+        return PoseMeasurement(
+            x_m=self._fix[0],
+            y_m=self._fix[1],
+            psi_rad=state.psi_rad + n.bias_psi_rad + n.sigma_psi_rad * epsi,
+        )
+
+
+def split_seed(seed: int, names: tuple[str, ...]) -> dict[str, np.random.Generator]:
+    """One independent generator per named noise source, from one root seed.
+
+    The order of ``names`` fixes which child goes to which source: append, never reorder.
+    """
+    children = np.random.SeedSequence(seed).spawn(len(names))
+    return {name: np.random.default_rng(child) for name, child in zip(names, children, strict=True)}
