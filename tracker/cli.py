@@ -11,11 +11,10 @@ import json
 import sys
 from collections.abc import Callable, Sequence
 
+from tracker.cmd_aircraft import add_trim
+from tracker.errors import UserError
+
 EXIT_USAGE = 2
-
-
-class UserError(Exception):
-    """An error the user can fix (bad input, untrimmable point): printed as one line."""
 
 
 def _cmd_design(args: argparse.Namespace) -> int:
@@ -63,7 +62,7 @@ def _add_design(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=_cmd_design)
 
 
-ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [_add_design]
+ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [_add_design, add_trim]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,13 @@
+"""Airframes (JSBSim XML shipped as package data) and the one JSBSim adapter."""
+
+from pathlib import Path
+
+DATA_DIR = Path(__file__).resolve().parent
+MODELS_DIR = DATA_DIR / "models"
+ENGINE_DIR = DATA_DIR / "engine"
+SYSTEMS_DIR = DATA_DIR / "systems"
+
+
+def our_airframes() -> list[str]:
+    """Names of the airframes this package ships (each models/NAME/NAME.xml)."""
+    return sorted(p.name for p in MODELS_DIR.iterdir() if (p / f"{p.name}.xml").is_file())

@@ -1,0 +1,175 @@
+"""Trim for small electric airframes (JSBSim's own ``do_trim`` fails on small propellers).
+
+Method: freeze JSBSim's state integrators, set the candidate point through the initial
+conditions, run ``settle_s`` so that only the propeller RPM and the actuators settle, read the
+six body accelerations, and solve for the unknowns with ``scipy.optimize.least_squares``:
+  straight and level:       (alpha, beta, throttle, elevator, aileron, rudder)
+  coordinated level turn:   (alpha, throttle, elevator, aileron, rudder, turn rate) at a given
+                            bank with zero sideslip, or (..., bank) at a given turn rate.
+The turn rate is a result of the physics, not imposed, so g tan(phi)/V can be checked against it.
+A lateral trim is always solved: the propeller torque needs aileron (a longitudinal-only trim
+drifts into the spiral mode).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from aircraft.jsbsim_plant import JSBSimPlant
+
+RESIDUAL_TOL = 1e-3  # largest |body acceleration| accepted, m/s^2 or rad/s^2
+G_MPS2 = 9.80665
+
+BOUNDS = {
+    "alpha": (-0.2, 0.45),
+    "beta": (-0.3, 0.3),
+    "throttle": (0.0, 1.0),
+    "elevator": (-1.0, 1.0),
+    "aileron": (-1.0, 1.0),
+    "rudder": (-1.0, 1.0),
+    "turn_rate": (-1.0, 1.0),
+    "bank": (-1.2, 1.2),
+}
+GUESS = {"alpha": 0.05, "beta": 0.0, "throttle": 0.6, "elevator": -0.1, "aileron": 0.0,
+         "rudder": 0.0, "turn_rate": 0.0, "bank": 0.0}  # fmt: skip
+
+
+class TrimError(RuntimeError):
+    """The point cannot be trimmed (e.g. below stall, beyond the thrust available)."""
+
+
+@dataclass(frozen=True)
+class TrimResult:
+    airspeed_mps: float
+    altitude_m: float
+    psi_rad: float
+    throttle: float
+    elevator: float
+    aileron: float
+    rudder: float
+    alpha_rad: float
+    beta_rad: float
+    theta_rad: float
+    phi_rad: float
+    turn_rate_radps: float
+    residuals: tuple[float, ...]  # udot, vdot, wdot [m/s^2], pdot, qdot, rdot [rad/s^2]
+    residual_max: float
+    motor_current_a: float
+    prop_rpm: float
+    thrust_n: float
+    evaluations: int
+
+    def as_dict(self) -> dict:
+        d = asdict(self)
+        d["residuals"] = list(self.residuals)
+        return d
+
+
+def _unknowns(bank_rad: float | None, turn_rate_radps: float | None) -> tuple[str, ...]:
+    common = ("alpha", "throttle", "elevator", "aileron", "rudder")
+    if turn_rate_radps is not None:
+        return common + ("bank",)
+    if bank_rad:
+        return common + ("turn_rate",)
+    return ("alpha", "beta", "throttle", "elevator", "aileron", "rudder")
+
+
+def trim(
+    plant: JSBSimPlant,
+    airspeed_mps: float,
+    altitude_m: float,
+    psi_rad: float = 0.0,
+    *,
+    x_m: float = 0.0,
+    y_m: float = 0.0,
+    bank_rad: float | None = None,
+    turn_rate_radps: float | None = None,
+    settle_s: float = 1.5,
+    tol: float = RESIDUAL_TOL,
+) -> TrimResult:
+    """Trim straight-and-level, or a coordinated level turn at a bank or a turn rate.
+
+    On success the plant is left at the trimmed point with its integrators running and the
+    sim clock at 0. Raises ``TrimError`` with a one-line reason when no trim exists.
+    """
+    if bank_rad is not None and turn_rate_radps is not None:
+        raise ValueError("give a bank or a turn rate, not both")
+    names = _unknowns(bank_rad, turn_rate_radps)
+    n_settle = max(1, round(settle_s / plant.dt_s))
+    evals = 0
+
+    def apply(z: np.ndarray) -> dict[str, float]:
+        nonlocal evals
+        evals += 1
+        v = dict(zip(names, z, strict=True))
+        beta = v.get("beta", 0.0)
+        phi = v.get("bank", bank_rad or 0.0)
+        w = v.get("turn_rate", turn_rate_radps or 0.0)
+        plant.freeze(False)
+        plant.initialise(x_m, y_m, altitude_m, airspeed_mps, psi_rad, alpha_rad=v["alpha"],
+                         beta_rad=beta, phi_rad=phi)  # fmt: skip
+        theta = plant.get("theta")
+        if w:
+            pqr = (-w * math.sin(theta), w * math.sin(phi) * math.cos(theta),
+                   w * math.cos(phi) * math.cos(theta))  # fmt: skip
+            plant.initialise(x_m, y_m, altitude_m, airspeed_mps, psi_rad, alpha_rad=v["alpha"],
+                             beta_rad=beta, phi_rad=phi, pqr_radps=pqr)  # fmt: skip
+        plant.freeze(True)
+        plant.command(v["throttle"], v["elevator"], v["aileron"], v["rudder"])
+        plant.run(n_settle)
+        return {**v, "beta": beta, "bank": phi, "turn_rate": w, "theta": theta}
+
+    def residual(z: np.ndarray) -> np.ndarray:
+        apply(z)
+        return plant.body_accelerations()
+
+    lo = np.array([BOUNDS[n][0] for n in names])
+    hi = np.array([BOUNDS[n][1] for n in names])
+    z0 = np.array([GUESS[n] for n in names])
+    if bank_rad:
+        z0[-1] = G_MPS2 * math.tan(bank_rad) / airspeed_mps
+    if turn_rate_radps is not None:
+        z0[-1] = math.atan(airspeed_mps * turn_rate_radps / G_MPS2)
+    # central differences: the residual is smooth and deterministic once the propeller and
+    # actuators have settled, and forward differences stall the trust region on it
+    sol = least_squares(residual, z0, jac="3-point", bounds=(lo, hi), x_scale=1.0, ftol=1e-12,
+                        xtol=1e-12, gtol=1e-12, max_nfev=400, diff_step=1e-5)  # fmt: skip
+    near = 1e-3 * (hi - lo)
+    at_limit = [f"{n} at its {'upper' if z > b - d else 'lower'} limit"
+                for n, z, a, b, d in zip(names, sol.x, lo, hi, near, strict=True)
+                if z < a + d or z > b - d]  # fmt: skip
+    final = apply(np.clip(sol.x, lo, hi))
+    res = plant.body_accelerations()
+    plant.freeze(False)
+    worst = float(np.max(np.abs(res)))
+    if not np.isfinite(worst) or worst > tol:
+        where = f"cannot trim at {airspeed_mps:g} m/s, {altitude_m:g} m" + (
+            f", bank {math.degrees(final['bank']):.1f} deg" if final["bank"] else ""
+        )
+        why = f" ({', '.join(at_limit)})" if at_limit else f" (alpha {final['alpha']:.3f} rad)"
+        raise TrimError(f"{where}: best residual {worst:.3g} m/s^2 or rad/s^2{why}")
+    plant.fdm.set_sim_time(0.0)
+    return TrimResult(
+        airspeed_mps=airspeed_mps,
+        altitude_m=altitude_m,
+        psi_rad=psi_rad,
+        throttle=final["throttle"],
+        elevator=final["elevator"],
+        aileron=final["aileron"],
+        rudder=final["rudder"],
+        alpha_rad=final["alpha"],
+        beta_rad=final["beta"],
+        theta_rad=plant.get("theta"),
+        phi_rad=final["bank"],
+        turn_rate_radps=final["turn_rate"],
+        residuals=tuple(float(r) for r in res),
+        residual_max=worst,
+        motor_current_a=plant.get("motor_current"),
+        prop_rpm=plant.get("prop_rpm"),
+        thrust_n=plant.get("thrust"),
+        evaluations=evals,
+    )
