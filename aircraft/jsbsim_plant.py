@@ -60,6 +60,10 @@ PROPS: dict[str, Prop] = {
     "ic_gamma": Prop("ic/gamma-rad", "rad"),
     "ic_phi": Prop("ic/phi-rad", "rad"),
     "ic_psi": Prop("ic/psi-true-rad", "rad"),
+    "ic_u": Prop("ic/u-fps", "ft/s", FT),
+    "ic_v": Prop("ic/v-fps", "ft/s", FT),
+    "ic_w": Prop("ic/w-fps", "ft/s", FT),
+    "ic_theta": Prop("ic/theta-rad", "rad"),
     "ic_p": Prop("ic/p-rad_sec", "rad/s"),
     "ic_q": Prop("ic/q-rad_sec", "rad/s"),
     "ic_r": Prop("ic/r-rad_sec", "rad/s"),
@@ -75,6 +79,9 @@ PROPS: dict[str, Prop] = {
     "phi": Prop("attitude/phi-rad", "rad"),
     "theta": Prop("attitude/theta-rad", "rad"),
     "psi": Prop("attitude/psi-rad", "rad"),
+    "u": Prop("velocities/u-fps", "ft/s", FT),
+    "v": Prop("velocities/v-fps", "ft/s", FT),
+    "w": Prop("velocities/w-fps", "ft/s", FT),
     "p": Prop("velocities/p-rad_sec", "rad/s"),
     "q": Prop("velocities/q-rad_sec", "rad/s"),
     "r": Prop("velocities/r-rad_sec", "rad/s"),
@@ -283,6 +290,28 @@ class JSBSimPlant:
         if not self.fdm.run_ic():
             raise JSBSimError("JSBSim rejected the initial condition")
         self.set("set_running", -1)  # all engines running
+
+    def initialise_body(
+        self,
+        x_m: float,
+        y_m: float,
+        altitude_m: float,
+        uvw_mps: tuple[float, float, float],
+        euler_rad: tuple[float, float, float],
+        pqr_radps: tuple[float, float, float],
+    ) -> None:
+        """Place the aircraft with body-axis velocities, Euler angles and body rates; run_ic."""
+        lat, lon = self.latlon_of(x_m, y_m)
+        for key, v in (
+            ("ic_lat", lat), ("ic_lon", lon), ("ic_h", altitude_m),
+            ("ic_phi", euler_rad[0]), ("ic_theta", euler_rad[1]), ("ic_psi", euler_rad[2]),
+            ("ic_u", uvw_mps[0]), ("ic_v", uvw_mps[1]), ("ic_w", uvw_mps[2]),
+            ("ic_p", pqr_radps[0]), ("ic_q", pqr_radps[1]), ("ic_r", pqr_radps[2]),
+        ):  # fmt: skip
+            self.set(key, v)
+        if not self.fdm.run_ic():
+            raise JSBSimError("JSBSim rejected the initial condition")
+        self.set("set_running", -1)
 
     def freeze(self, frozen: bool) -> None:
         """Freeze (or restore) JSBSim's state integrators: for the trim's residual evaluation."""

@@ -137,3 +137,18 @@ def test_a_run_prints_nothing_and_leaves_no_file(tmp_path):
                           capture_output=True, text=True, check=True)  # fmt: skip
     assert proc.stdout == "" and proc.stderr == ""
     assert list(tmp_path.iterdir()) == []
+
+
+def test_linearisation_at_25_mps_gives_the_classic_modes(plant):
+    from aircraft.linear import classify_modes, linearize
+
+    modes = {m.name: m for m in classify_modes(linearize(plant, trim(plant, 25.0, 300.0)))}
+    assert set(modes) == {"short period", "phugoid", "roll subsidence", "Dutch roll", "spiral"}
+    for name in ("short period", "phugoid", "roll subsidence", "Dutch roll"):
+        assert modes[name].stable, name
+    sp, ph, dr = modes["short period"], modes["phugoid"], modes["Dutch roll"]
+    assert sp.wn_radps > 5 * ph.wn_radps  # time-scale separation
+    # phugoid ~ Lanchester's sqrt(2) g / V
+    assert ph.wn_radps == pytest.approx(math.sqrt(2) * G / 25.0, rel=0.35)
+    assert modes["roll subsidence"].time_constant_s < 0.5
+    assert 0.0 < dr.zeta < 1.0 and 0.0 < sp.zeta < 1.0

@@ -34,12 +34,18 @@ def _cmd_trim(args: argparse.Namespace) -> int:
     rows = [
         ("airspeed / altitude", f"{res.airspeed_mps:g} m/s / {res.altitude_m:g} m"),
         ("throttle", f"{res.throttle:.4f}"),
-        ("elevator / aileron / rudder", f"{res.elevator:+.4f} / {res.aileron:+.4f} / "
-         f"{res.rudder:+.4f} (norm)"),  # fmt: skip
-        ("alpha / beta", f"{math.degrees(res.alpha_rad):.3f} / "
-         f"{math.degrees(res.beta_rad):.3f} deg"),  # fmt: skip
-        ("theta / phi", f"{math.degrees(res.theta_rad):.3f} / "
-         f"{math.degrees(res.phi_rad):.3f} deg"),  # fmt: skip
+        (
+            "elevator / aileron / rudder",
+            f"{res.elevator:+.4f} / {res.aileron:+.4f} / {res.rudder:+.4f} (norm)",
+        ),  # fmt: skip
+        (
+            "alpha / beta",
+            f"{math.degrees(res.alpha_rad):.3f} / {math.degrees(res.beta_rad):.3f} deg",
+        ),  # fmt: skip
+        (
+            "theta / phi",
+            f"{math.degrees(res.theta_rad):.3f} / {math.degrees(res.phi_rad):.3f} deg",
+        ),  # fmt: skip
         ("turn rate", f"{math.degrees(res.turn_rate_radps):.3f} deg/s"),
         ("motor current / prop speed", f"{res.motor_current_a:.2f} A / {res.prop_rpm:.0f} rpm"),
         ("thrust", f"{res.thrust_n:.2f} N"),
@@ -60,3 +66,37 @@ def add_trim(sub: argparse._SubParsersAction) -> None:
     turn.add_argument("--turn-rate-deg-s", type=float, help="coordinated turn at this rate")
     p.add_argument("--json", action="store_true", help="print a JSON object")
     p.set_defaults(func=_cmd_trim)
+
+
+def _cmd_modes(args: argparse.Namespace) -> int:
+    from aircraft.jsbsim_plant import JSBSimError, JSBSimPlant
+    from aircraft.linear import classify_modes, linearize
+    from aircraft.trim import TrimError, trim
+
+    try:
+        plant = JSBSimPlant(args.aircraft)
+        modes = classify_modes(linearize(plant, trim(plant, args.airspeed_mps, args.altitude_m)))
+    except (TrimError, JSBSimError, ValueError) as exc:
+        raise UserError(str(exc)) from None
+    if args.json:
+        rows = [{"mode": m.name, "re": m.eigenvalue.real, "im": m.eigenvalue.imag,
+                 "wn_radps": m.wn_radps, "zeta": m.zeta, "time_constant_s": m.time_constant_s,
+                 "stable": m.stable} for m in modes]  # fmt: skip
+        print(json.dumps(rows, indent=2))
+        return 0
+    print(f"Modes of {args.aircraft} at {args.airspeed_mps:g} m/s, {args.altitude_m:g} m")
+    print(f"{'mode':<18} {'eigenvalue':>22} {'wn rad/s':>9} {'zeta':>7} {'T s':>8}  stable")
+    for m in modes:
+        ev = f"{m.eigenvalue.real:+.4f} {m.eigenvalue.imag:+.4f}j"
+        tc = f"{m.time_constant_s:8.2f}" if m.time_constant_s is not None else " " * 8
+        print(f"{m.name:<18} {ev:>22} {m.wn_radps:9.4f} {m.zeta:7.3f} {tc}  {m.stable}")
+    return 0
+
+
+def add_modes(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("modes", help="linearise at trim and list the classic modes")
+    p.add_argument("--aircraft", default="aerosonde")
+    p.add_argument("--airspeed-mps", type=float, default=25.0)
+    p.add_argument("--altitude-m", type=float, default=300.0)
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=_cmd_modes)

@@ -1,0 +1,135 @@
+"""Linear model of the airframe at a trim point, and its classic modes.
+
+``jsbsim.FGLinearization`` re-settles the propulsion with JSBSim's own steady-state search
+(``FGStateSpace::run``, up to 1000 passes of ``GetSteadyState`` per perturbation), the same
+routine that makes ``do_trim`` fail on small propellers; on this airframe it ran for more than
+ten minutes without returning (measured). We therefore linearise with the same frozen-integrator
+evaluation the trim uses: perturb one body state (or control) through the initial conditions,
+let the propeller and actuators settle, and read the body accelerations (central differences).
+The propeller speed is thus quasi-static (its time constant, ~0.02 s, is far faster than every
+rigid-body mode) and the actuator lags are not states.
+
+States  x = (u, w, q, theta | v, p, r, phi)  [m/s, m/s, rad/s, rad | m/s, rad/s, rad/s, rad]
+Inputs  u = (throttle, elevator, aileron, rudder)  [normalised commands]
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from aircraft.jsbsim_plant import JSBSimPlant
+from aircraft.trim import TrimResult
+
+STATES = ("u", "w", "q", "theta", "v", "p", "r", "phi")
+INPUTS = ("throttle", "elevator", "aileron", "rudder")
+STEPS = {"u": 0.05, "w": 0.05, "q": 0.002, "theta": 0.002, "v": 0.05, "p": 0.002, "r": 0.002,
+         "phi": 0.002, "throttle": 0.005, "elevator": 0.005, "aileron": 0.005,
+         "rudder": 0.005}  # fmt: skip
+LONGITUDINAL = (0, 1, 2, 3)
+LATERAL = (4, 5, 6, 7)
+
+
+@dataclass(frozen=True)
+class LinearModel:
+    A: np.ndarray
+    B: np.ndarray
+    states: tuple[str, ...] = STATES
+    inputs: tuple[str, ...] = INPUTS
+
+
+@dataclass(frozen=True)
+class Mode:
+    name: str
+    eigenvalue: complex
+    wn_radps: float
+    zeta: float
+    time_constant_s: float | None  # real modes: -1/lambda
+
+    @property
+    def stable(self) -> bool:
+        return self.eigenvalue.real < 0
+
+
+def _derivative(plant: JSBSimPlant, trim: TrimResult, x: np.ndarray, u: np.ndarray,
+                settle_s: float = 1.5) -> np.ndarray:  # fmt: skip
+    """dx/dt of the rigid body at state x, input u, with frozen integrators."""
+    uu, w, q, theta, v, p, r, phi = x
+    plant.freeze(False)
+    plant.initialise_body(0.0, 0.0, trim.altitude_m, (uu, v, w), (phi, theta, trim.psi_rad),
+                          (p, q, r))  # fmt: skip
+    plant.freeze(True)
+    plant.command(*u)
+    plant.run(max(1, round(settle_s / plant.dt_s)))
+    udot, vdot, wdot, pdot, qdot, rdot = plant.body_accelerations()
+    phidot = p + (q * math.sin(phi) + r * math.cos(phi)) * math.tan(theta)
+    thetadot = q * math.cos(phi) - r * math.sin(phi)
+    return np.array([udot, wdot, qdot, thetadot, vdot, pdot, rdot, phidot])
+
+
+def linearize(plant: JSBSimPlant, trim: TrimResult) -> LinearModel:
+    """A, B by central differences about a straight-and-level trim."""
+    ca, sa = math.cos(trim.alpha_rad), math.sin(trim.alpha_rad)
+    cb, sb = math.cos(trim.beta_rad), math.sin(trim.beta_rad)
+    v_mps = trim.airspeed_mps
+    x0 = np.array([v_mps * ca * cb, v_mps * sa * cb, 0.0, trim.theta_rad, v_mps * sb, 0.0, 0.0,
+                   trim.phi_rad])  # fmt: skip
+    u0 = np.array([trim.throttle, trim.elevator, trim.aileron, trim.rudder])
+    a = np.zeros((8, 8))
+    b = np.zeros((8, 4))
+    for j, name in enumerate(STATES):
+        h = STEPS[name]
+        dx = np.eye(8)[j] * h
+        a[:, j] = (
+            _derivative(plant, trim, x0 + dx, u0) - _derivative(plant, trim, x0 - dx, u0)
+        ) / (2 * h)
+    for j, name in enumerate(INPUTS):
+        h = STEPS[name]
+        du = np.eye(4)[j] * h
+        b[:, j] = (
+            _derivative(plant, trim, x0, u0 + du) - _derivative(plant, trim, x0, u0 - du)
+        ) / (2 * h)
+    plant.freeze(False)
+    # leave the plant back at the trim point
+    euler = (trim.phi_rad, trim.theta_rad, trim.psi_rad)
+    plant.initialise_body(0.0, 0.0, trim.altitude_m, tuple(x0[[0, 4, 1]]), euler, (0, 0, 0))
+    plant.command(*u0)
+    return LinearModel(A=a, B=b)
+
+
+def classify_modes(model: LinearModel) -> list[Mode]:
+    """Name the eigenvalues: short period, phugoid, roll subsidence, Dutch roll, spiral.
+
+    Each eigenvalue is assigned to the longitudinal or lateral block by where its eigenvector
+    lives (the blocks barely couple in straight flight); within a block, complex pairs are
+    ordered by frequency and real roots by speed.
+    """
+    lam, vec = np.linalg.eig(model.A)
+    scale = np.array([1 / 25, 1 / 25, 1, 1, 1 / 25, 1, 1, 1])  # make velocities comparable
+    out: list[Mode] = []
+    lon, lat = [], []
+    for i, ev in enumerate(lam):
+        if ev.imag < -1e-9:
+            continue  # keep one of each pair
+        mag = np.abs(vec[:, i]) * scale
+        (lon if mag[list(LONGITUDINAL)].sum() > mag[list(LATERAL)].sum() else lat).append(ev)
+
+    def mode(name: str, ev: complex) -> Mode:
+        wn = abs(ev)
+        real = abs(ev.imag) < 1e-9
+        return Mode(name, complex(ev), wn, -ev.real / wn if wn else 0.0,
+                    -1 / ev.real if real and ev.real else None)  # fmt: skip
+
+    lon_c = sorted((e for e in lon if abs(e.imag) > 1e-9), key=abs, reverse=True)
+    names = ["short period", "phugoid"]
+    out += [mode(names[i] if i < 2 else f"longitudinal {i}", e) for i, e in enumerate(lon_c)]
+    out += [mode("longitudinal (real)", e) for e in lon if abs(e.imag) <= 1e-9]
+    lat_c = [e for e in lat if abs(e.imag) > 1e-9]
+    lat_r = sorted((e for e in lat if abs(e.imag) <= 1e-9), key=lambda e: e.real)
+    out += [mode("Dutch roll", e) for e in lat_c]
+    if lat_r:
+        out.append(mode("roll subsidence", lat_r[0]))
+        out += [mode("spiral", e) for e in lat_r[1:]]
+    return out
