@@ -123,10 +123,27 @@ TURB_MILSPEC_DRYDEN = 3  # atmosphere/turb-type (the header comment in JSBSim is
 TURB_TUSTIN = 4
 INTEGRATOR_NONE = 0
 STATE_KEYS = (
-    "lat", "lon", "h", "vt", "v_north", "v_east", "v_down", "phi", "theta", "psi",
-    "p", "q", "r", "alpha", "beta", "throttle_pos", "elevator_pos", "aileron_pos",
-    "rudder_pos", "motor_current",
-)  # fmt: skip
+    "lat",
+    "lon",
+    "h",
+    "vt",
+    "v_north",
+    "v_east",
+    "v_down",
+    "phi",
+    "theta",
+    "psi",
+    "p",
+    "q",
+    "r",
+    "alpha",
+    "beta",
+    "throttle_pos",
+    "elevator_pos",
+    "aileron_pos",
+    "rudder_pos",
+    "motor_current",
+)
 
 
 class JSBSimError(RuntimeError):
@@ -182,6 +199,9 @@ class Origin:
         return r_m, r_n * math.cos(self.lat_deg * DEG)
 
 
+DEFAULT_ORIGIN = Origin()
+
+
 def resolve_model(aircraft: str) -> tuple[str, Path | None]:
     """(model name, our directory or None) for our airframe, a bundled one, or an XML path."""
     path = Path(aircraft)
@@ -207,7 +227,7 @@ class JSBSimPlant:
         self,
         aircraft: str = "aerosonde",
         dt_s: float = 1.0 / 120.0,
-        origin: Origin = Origin(),
+        origin: Origin = DEFAULT_ORIGIN,
         seed: int = 0,
     ):
         jsbsim.set_logger(_logger)
@@ -281,11 +301,19 @@ class JSBSimPlant:
         """Place the aircraft at a local pose with the given air-relative attitude; run_ic."""
         lat, lon = self.latlon_of(x_m, y_m)
         for key, v in (
-            ("ic_lat", lat), ("ic_lon", lon), ("ic_h", altitude_m), ("ic_vt", airspeed_mps),
-            ("ic_psi", psi_rad), ("ic_phi", phi_rad), ("ic_gamma", gamma_rad),
-            ("ic_alpha", alpha_rad), ("ic_beta", beta_rad), ("ic_p", pqr_radps[0]),
-            ("ic_q", pqr_radps[1]), ("ic_r", pqr_radps[2]),
-        ):  # fmt: skip
+            ("ic_lat", lat),
+            ("ic_lon", lon),
+            ("ic_h", altitude_m),
+            ("ic_vt", airspeed_mps),
+            ("ic_psi", psi_rad),
+            ("ic_phi", phi_rad),
+            ("ic_gamma", gamma_rad),
+            ("ic_alpha", alpha_rad),
+            ("ic_beta", beta_rad),
+            ("ic_p", pqr_radps[0]),
+            ("ic_q", pqr_radps[1]),
+            ("ic_r", pqr_radps[2]),
+        ):
             self.set(key, v)
         if not self.fdm.run_ic():
             raise JSBSimError("JSBSim rejected the initial condition")
@@ -303,11 +331,19 @@ class JSBSimPlant:
         """Place the aircraft with body-axis velocities, Euler angles and body rates; run_ic."""
         lat, lon = self.latlon_of(x_m, y_m)
         for key, v in (
-            ("ic_lat", lat), ("ic_lon", lon), ("ic_h", altitude_m),
-            ("ic_phi", euler_rad[0]), ("ic_theta", euler_rad[1]), ("ic_psi", euler_rad[2]),
-            ("ic_u", uvw_mps[0]), ("ic_v", uvw_mps[1]), ("ic_w", uvw_mps[2]),
-            ("ic_p", pqr_radps[0]), ("ic_q", pqr_radps[1]), ("ic_r", pqr_radps[2]),
-        ):  # fmt: skip
+            ("ic_lat", lat),
+            ("ic_lon", lon),
+            ("ic_h", altitude_m),
+            ("ic_phi", euler_rad[0]),
+            ("ic_theta", euler_rad[1]),
+            ("ic_psi", euler_rad[2]),
+            ("ic_u", uvw_mps[0]),
+            ("ic_v", uvw_mps[1]),
+            ("ic_w", uvw_mps[2]),
+            ("ic_p", pqr_radps[0]),
+            ("ic_q", pqr_radps[1]),
+            ("ic_r", pqr_radps[2]),
+        ):
             self.set(key, v)
         if not self.fdm.run_ic():
             raise JSBSimError("JSBSim rejected the initial condition")
@@ -361,10 +397,32 @@ class JSBSimPlant:
         return np.array([self.get(k) for k in ("udot", "vdot", "wdot", "pdot", "qdot", "rdot")])
 
     def state(self) -> AircraftState:
-        v = [node.get_double_value() * f if node is not None else math.nan
-             for node, f in self._state_nodes]  # fmt: skip
-        (lat, lon, h, vt, vn, ve, vd, phi, theta, psi, p, q, r, alpha, beta,
-         thr, el, ail, rud, amps) = v  # fmt: skip
+        v = [
+            node.get_double_value() * f if node is not None else math.nan
+            for node, f in self._state_nodes
+        ]
+        (
+            lat,
+            lon,
+            h,
+            vt,
+            vn,
+            ve,
+            vd,
+            phi,
+            theta,
+            psi,
+            p,
+            q,
+            r,
+            alpha,
+            beta,
+            thr,
+            el,
+            ail,
+            rud,
+            amps,
+        ) = v
         r_n, r_e = self._radii
         x_m = (lat - self.origin.lat_deg * DEG) * r_n
         y_m = (lon - self.origin.lon_deg * DEG) * r_e

@@ -25,9 +25,20 @@ from aircraft.trim import TrimResult
 
 STATES = ("u", "w", "q", "theta", "v", "p", "r", "phi")
 INPUTS = ("throttle", "elevator", "aileron", "rudder")
-STEPS = {"u": 0.05, "w": 0.05, "q": 0.002, "theta": 0.002, "v": 0.05, "p": 0.002, "r": 0.002,
-         "phi": 0.002, "throttle": 0.005, "elevator": 0.005, "aileron": 0.005,
-         "rudder": 0.005}  # fmt: skip
+STEPS = {
+    "u": 0.05,
+    "w": 0.05,
+    "q": 0.002,
+    "theta": 0.002,
+    "v": 0.05,
+    "p": 0.002,
+    "r": 0.002,
+    "phi": 0.002,
+    "throttle": 0.005,
+    "elevator": 0.005,
+    "aileron": 0.005,
+    "rudder": 0.005,
+}
 LONGITUDINAL = (0, 1, 2, 3)
 LATERAL = (4, 5, 6, 7)
 
@@ -53,13 +64,15 @@ class Mode:
         return self.eigenvalue.real < 0
 
 
-def _derivative(plant: JSBSimPlant, trim: TrimResult, x: np.ndarray, u: np.ndarray,
-                settle_s: float = 1.5) -> np.ndarray:  # fmt: skip
+def _derivative(
+    plant: JSBSimPlant, trim: TrimResult, x: np.ndarray, u: np.ndarray, settle_s: float = 1.5
+) -> np.ndarray:
     """dx/dt of the rigid body at state x, input u, with frozen integrators."""
     uu, w, q, theta, v, p, r, phi = x
     plant.freeze(False)
-    plant.initialise_body(0.0, 0.0, trim.altitude_m, (uu, v, w), (phi, theta, trim.psi_rad),
-                          (p, q, r))  # fmt: skip
+    plant.initialise_body(
+        0.0, 0.0, trim.altitude_m, (uu, v, w), (phi, theta, trim.psi_rad), (p, q, r)
+    )
     plant.freeze(True)
     plant.command(*u)
     plant.run(max(1, round(settle_s / plant.dt_s)))
@@ -74,8 +87,9 @@ def linearize(plant: JSBSimPlant, trim: TrimResult) -> LinearModel:
     ca, sa = math.cos(trim.alpha_rad), math.sin(trim.alpha_rad)
     cb, sb = math.cos(trim.beta_rad), math.sin(trim.beta_rad)
     v_mps = trim.airspeed_mps
-    x0 = np.array([v_mps * ca * cb, v_mps * sa * cb, 0.0, trim.theta_rad, v_mps * sb, 0.0, 0.0,
-                   trim.phi_rad])  # fmt: skip
+    x0 = np.array(
+        [v_mps * ca * cb, v_mps * sa * cb, 0.0, trim.theta_rad, v_mps * sb, 0.0, 0.0, trim.phi_rad]
+    )
     u0 = np.array([trim.throttle, trim.elevator, trim.aileron, trim.rudder])
     a = np.zeros((8, 8))
     b = np.zeros((8, 4))
@@ -119,8 +133,13 @@ def classify_modes(model: LinearModel) -> list[Mode]:
     def mode(name: str, ev: complex) -> Mode:
         wn = abs(ev)
         real = abs(ev.imag) < 1e-9
-        return Mode(name, complex(ev), wn, -ev.real / wn if wn else 0.0,
-                    -1 / ev.real if real and ev.real else None)  # fmt: skip
+        return Mode(
+            name,
+            complex(ev),
+            wn,
+            -ev.real / wn if wn else 0.0,
+            -1 / ev.real if real and ev.real else None,
+        )
 
     lon_c = sorted((e for e in lon if abs(e.imag) > 1e-9), key=abs, reverse=True)
     names = ["short period", "phugoid"]

@@ -34,8 +34,16 @@ BOUNDS = {
     "turn_rate": (-1.0, 1.0),
     "bank": (-1.2, 1.2),
 }
-GUESS = {"alpha": 0.05, "beta": 0.0, "throttle": 0.6, "elevator": -0.1, "aileron": 0.0,
-         "rudder": 0.0, "turn_rate": 0.0, "bank": 0.0}  # fmt: skip
+GUESS = {
+    "alpha": 0.05,
+    "beta": 0.0,
+    "throttle": 0.6,
+    "elevator": -0.1,
+    "aileron": 0.0,
+    "rudder": 0.0,
+    "turn_rate": 0.0,
+    "bank": 0.0,
+}
 
 
 class TrimError(RuntimeError):
@@ -110,14 +118,34 @@ def trim(
         phi = v.get("bank", bank_rad or 0.0)
         w = v.get("turn_rate", turn_rate_radps or 0.0)
         plant.freeze(False)
-        plant.initialise(x_m, y_m, altitude_m, airspeed_mps, psi_rad, alpha_rad=v["alpha"],
-                         beta_rad=beta, phi_rad=phi)  # fmt: skip
+        plant.initialise(
+            x_m,
+            y_m,
+            altitude_m,
+            airspeed_mps,
+            psi_rad,
+            alpha_rad=v["alpha"],
+            beta_rad=beta,
+            phi_rad=phi,
+        )
         theta = plant.get("theta")
         if w:
-            pqr = (-w * math.sin(theta), w * math.sin(phi) * math.cos(theta),
-                   w * math.cos(phi) * math.cos(theta))  # fmt: skip
-            plant.initialise(x_m, y_m, altitude_m, airspeed_mps, psi_rad, alpha_rad=v["alpha"],
-                             beta_rad=beta, phi_rad=phi, pqr_radps=pqr)  # fmt: skip
+            pqr = (
+                -w * math.sin(theta),
+                w * math.sin(phi) * math.cos(theta),
+                w * math.cos(phi) * math.cos(theta),
+            )
+            plant.initialise(
+                x_m,
+                y_m,
+                altitude_m,
+                airspeed_mps,
+                psi_rad,
+                alpha_rad=v["alpha"],
+                beta_rad=beta,
+                phi_rad=phi,
+                pqr_radps=pqr,
+            )
         plant.freeze(True)
         plant.command(v["throttle"], v["elevator"], v["aileron"], v["rudder"])
         plant.run(n_settle)
@@ -136,12 +164,24 @@ def trim(
         z0[-1] = math.atan(airspeed_mps * turn_rate_radps / G_MPS2)
     # central differences: the residual is smooth and deterministic once the propeller and
     # actuators have settled, and forward differences stall the trust region on it
-    sol = least_squares(residual, z0, jac="3-point", bounds=(lo, hi), x_scale=1.0, ftol=1e-12,
-                        xtol=1e-12, gtol=1e-12, max_nfev=400, diff_step=1e-5)  # fmt: skip
+    sol = least_squares(
+        residual,
+        z0,
+        jac="3-point",
+        bounds=(lo, hi),
+        x_scale=1.0,
+        ftol=1e-12,
+        xtol=1e-12,
+        gtol=1e-12,
+        max_nfev=400,
+        diff_step=1e-5,
+    )
     near = 1e-3 * (hi - lo)
-    at_limit = [f"{n} at its {'upper' if z > b - d else 'lower'} limit"
-                for n, z, a, b, d in zip(names, sol.x, lo, hi, near, strict=True)
-                if z < a + d or z > b - d]  # fmt: skip
+    at_limit = [
+        f"{n} at its {'upper' if z > b - d else 'lower'} limit"
+        for n, z, a, b, d in zip(names, sol.x, lo, hi, near, strict=True)
+        if z < a + d or z > b - d
+    ]
     final = apply(np.clip(sol.x, lo, hi))
     res = plant.body_accelerations()
     plant.freeze(False)

@@ -86,8 +86,18 @@ def test_every_property_written_exists_and_unknown_writes_are_refused(plant):
     with pytest.raises(KeyError):
         plant.set("no_such_key", 1.0)
     pm = plant.fdm.get_property_manager()
-    for key in ("throttle_cmd", "elevator_cmd", "aileron_cmd", "rudder_cmd", "wind_north",
-                "turb_type", "turb_severity", "turb_wind20", "atmo_seed", "sim_seed"):  # fmt: skip
+    for key in (
+        "throttle_cmd",
+        "elevator_cmd",
+        "aileron_cmd",
+        "rudder_cmd",
+        "wind_north",
+        "turb_type",
+        "turb_severity",
+        "turb_wind20",
+        "atmo_seed",
+        "sim_seed",
+    ):
         assert pm.hasNode(PROPS[key].name), PROPS[key].name
 
 
@@ -116,8 +126,15 @@ def test_bundled_aircraft_and_bad_names(tmp_path):
 def test_trim_cli_json_and_clean_failure(capsys):
     assert main("trim --aircraft aerosonde --airspeed-mps 25 --altitude-m 300 --json".split()) == 0
     out = json.loads(capsys.readouterr().out)
-    for key in ("throttle", "elevator", "aileron", "rudder", "alpha_rad", "theta_rad",
-                "residual_max"):  # fmt: skip
+    for key in (
+        "throttle",
+        "elevator",
+        "aileron",
+        "rudder",
+        "alpha_rad",
+        "theta_rad",
+        "residual_max",
+    ):
         assert key in out
     assert out["residual_max"] < 1e-3
     assert main("trim --airspeed-mps 8".split()) == 2
@@ -133,8 +150,14 @@ def test_a_run_prints_nothing_and_leaves_no_file(tmp_path):
         "p.command(r.throttle, r.elevator, r.aileron, r.rudder); p.run(1200)\n"
     )
     env = {k: v for k, v in os.environ.items() if k != "JSBSIM_DEBUG"}
-    proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env,
-                          capture_output=True, text=True, check=True)  # fmt: skip
+    proc = subprocess.run(
+        [sys.executable, "-c", code],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert proc.stdout == "" and proc.stderr == ""
     assert list(tmp_path.iterdir()) == []
 

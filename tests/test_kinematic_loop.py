@@ -25,9 +25,14 @@ def pos_err(c):
 
 def test_proposition_1_converges_from_a_large_unsaturated_error():
     c = run_kinematic(
-        kx=0.2, ky=0.004, bv_hz=0.5, bpsi_hz=0.5, omega_r_radps=0.0,
-        err0=(200.0, 150.0, 0.5), duration_s=300.0,
-    )  # fmt: skip
+        kx=0.2,
+        ky=0.004,
+        bv_hz=0.5,
+        bpsi_hz=0.5,
+        omega_r_radps=0.0,
+        err0=(200.0, 150.0, 0.5),
+        duration_s=300.0,
+    )
     e = pos_err(c)
     assert e[0] == pytest.approx(250.0)
     assert e[-1] < 0.05
@@ -42,9 +47,15 @@ def test_proposition_2_error_stays_under_the_exponential_bound(order, err0):
     k = min(kx, ky * v)  # eq. (21)
     # inner loops 10x faster than the outer loops
     c = run_kinematic(
-        kx=kx, ky=ky, bv_hz=10 * kx / (2 * math.pi), bpsi_hz=10 * ky * v / (2 * math.pi),
-        omega_r_radps=0.0, err0=err0, duration_s=40.0, order=order,
-    )  # fmt: skip
+        kx=kx,
+        ky=ky,
+        bv_hz=10 * kx / (2 * math.pi),
+        bpsi_hz=10 * ky * v / (2 * math.pi),
+        omega_r_radps=0.0,
+        err0=err0,
+        duration_s=40.0,
+        order=order,
+    )
     e = pos_err(c)
     bound = e[0] * np.exp(-k * c["t_s"])
     assert np.all(e <= 1.2 * bound)

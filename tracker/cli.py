@@ -12,6 +12,7 @@ import sys
 from collections.abc import Callable, Sequence
 
 from tracker.cmd_aircraft import add_modes, add_trim
+from tracker.cmd_identify import add_identify
 from tracker.errors import UserError
 
 EXIT_USAGE = 2
@@ -62,7 +63,12 @@ def _add_design(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=_cmd_design)
 
 
-ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [_add_design, add_trim, add_modes]
+ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
+    _add_design,
+    add_trim,
+    add_modes,
+    add_identify,
+]
 
 
 def build_parser() -> argparse.ArgumentParser:

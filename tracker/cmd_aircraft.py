@@ -37,15 +37,15 @@ def _cmd_trim(args: argparse.Namespace) -> int:
         (
             "elevator / aileron / rudder",
             f"{res.elevator:+.4f} / {res.aileron:+.4f} / {res.rudder:+.4f} (norm)",
-        ),  # fmt: skip
+        ),
         (
             "alpha / beta",
             f"{math.degrees(res.alpha_rad):.3f} / {math.degrees(res.beta_rad):.3f} deg",
-        ),  # fmt: skip
+        ),
         (
             "theta / phi",
             f"{math.degrees(res.theta_rad):.3f} / {math.degrees(res.phi_rad):.3f} deg",
-        ),  # fmt: skip
+        ),
         ("turn rate", f"{math.degrees(res.turn_rate_radps):.3f} deg/s"),
         ("motor current / prop speed", f"{res.motor_current_a:.2f} A / {res.prop_rpm:.0f} rpm"),
         ("thrust", f"{res.thrust_n:.2f} N"),
@@ -79,9 +79,18 @@ def _cmd_modes(args: argparse.Namespace) -> int:
     except (TrimError, JSBSimError, ValueError) as exc:
         raise UserError(str(exc)) from None
     if args.json:
-        rows = [{"mode": m.name, "re": m.eigenvalue.real, "im": m.eigenvalue.imag,
-                 "wn_radps": m.wn_radps, "zeta": m.zeta, "time_constant_s": m.time_constant_s,
-                 "stable": m.stable} for m in modes]  # fmt: skip
+        rows = [
+            {
+                "mode": m.name,
+                "re": m.eigenvalue.real,
+                "im": m.eigenvalue.imag,
+                "wn_radps": m.wn_radps,
+                "zeta": m.zeta,
+                "time_constant_s": m.time_constant_s,
+                "stable": m.stable,
+            }
+            for m in modes
+        ]
         print(json.dumps(rows, indent=2))
         return 0
     print(f"Modes of {args.aircraft} at {args.airspeed_mps:g} m/s, {args.altitude_m:g} m")

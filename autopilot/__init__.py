@@ -1,0 +1,1 @@
+"""Python-side PID autopilots (airspeed, heading, altitude) and their bandwidth identification."""

@@ -1,0 +1,82 @@
+"""PID building block: a pure step function with its state returned, never hidden.
+
+u = ff + kp e + I + D,  e = setpoint - measurement,
+D on the measurement (no derivative kick), filtered first-order with time constant tau_d_s,
+or taken from a measured rate when one is given (roll and pitch rate dampers).
+Output limits and a rate limit; anti-windup by conditional integration (clamping): the
+integrator only moves when the output is not limited, or when the error drives it back inside.
+Bumpless start: the trim value is the feedforward, the integrator starts at zero, so the first
+output equals the trim when the loop starts at its setpoint.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+INF = math.inf
+
+
+@dataclass(frozen=True, slots=True)
+class PIDGains:
+    kp: float
+    ki: float = 0.0
+    kd: float = 0.0
+    tau_d_s: float = 0.05
+    out_min: float = -INF
+    out_max: float = INF
+    rate_max_per_s: float = INF
+
+    def __post_init__(self) -> None:
+        if self.out_min >= self.out_max:
+            raise ValueError(f"PID needs out_min < out_max, got {self.out_min}, {self.out_max}")
+        if self.tau_d_s <= 0 or self.rate_max_per_s <= 0:
+            raise ValueError("PID tau_d_s and rate_max_per_s must be positive")
+
+
+@dataclass(frozen=True, slots=True)
+class PIDState:
+    integral: float
+    d_filtered: float
+    prev_measurement: float
+    prev_output: float
+
+
+def pid_start(measurement: float, output: float) -> PIDState:
+    """State for a bumpless start at ``output`` (normally the trim value)."""
+    return PIDState(0.0, 0.0, measurement, output)
+
+
+def pid_step(
+    g: PIDGains,
+    s: PIDState,
+    setpoint: float,
+    measurement: float,
+    dt_s: float,
+    feedforward: float = 0.0,
+    error: float | None = None,
+    measurement_rate: float | None = None,
+) -> tuple[float, PIDState]:
+    """One step. ``error`` overrides setpoint - measurement (e.g. a wrapped heading error)."""
+    e = setpoint - measurement if error is None else error
+    if measurement_rate is not None:
+        d = -g.kd * measurement_rate
+    elif g.kd:
+        raw = -g.kd * (measurement - s.prev_measurement) / dt_s
+        a = dt_s / (g.tau_d_s + dt_s)
+        d = s.d_filtered + a * (raw - s.d_filtered)
+    else:
+        d = 0.0
+    unsat = feedforward + g.kp * e + s.integral + d
+    u = unsat
+    if g.rate_max_per_s != INF:
+        du = g.rate_max_per_s * dt_s
+        u = min(max(u, s.prev_output - du), s.prev_output + du)
+    u = min(max(u, g.out_min), g.out_max)
+    integral = s.integral
+    if g.ki:
+        limited = u != unsat
+        pushing_out = (u > unsat and e < 0) or (u < unsat and e > 0)
+        if not limited or not pushing_out:
+            integral += g.ki * e * dt_s
+    return u, PIDState(integral, d, measurement, u)

@@ -1,0 +1,123 @@
+"""Per-airframe autopilot profile (YAML next to the airframe): gains, limits, envelope, and the
+identified inner-loop bandwidths. Validated into frozen pydantic models; unknown keys are errors.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from aircraft import MODELS_DIR
+from autopilot.pid import PIDGains
+
+PROFILE_NAME = "autopilot.yaml"
+
+
+class Frozen(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class PIDSpec(Frozen):
+    kp: float
+    ki: float = 0.0
+    kd: float = 0.0
+    tau_d_s: float = Field(0.05, gt=0)
+    out_min: float = -math.inf
+    out_max: float = math.inf
+    rate_max_per_s: float = Field(math.inf, gt=0)
+
+    def gains(self) -> PIDGains:
+        return PIDGains(**self.model_dump())
+
+
+class EnvelopeSpec(Frozen):
+    v_min_mps: float = Field(gt=0)
+    v_max_mps: float = Field(gt=0)
+
+    @model_validator(mode="after")
+    def _order(self) -> EnvelopeSpec:
+        if self.v_min_mps >= self.v_max_mps:
+            raise ValueError("v_min_mps must be below v_max_mps")
+        return self
+
+
+class HeadingSpec(Frozen):
+    """heading error -> bank command (P, optional I), bank limit, turn-rate feedforward."""
+
+    kp: float = Field(gt=0)  # rad of bank per rad of heading error
+    ki: float = Field(0.0, ge=0)
+    bank_limit_deg: float = Field(gt=0, le=60)
+
+
+class YawSpec(Frozen):
+    """rudder = trim - k_beta beta + k_r (washed-out r - r_turn): coordination and yaw damping.
+
+    Positive rudder yaws left on this airframe's convention, so positive gains stabilise."""
+
+    k_beta: float = 0.0
+    k_r: float = 0.0
+    washout_tau_s: float = Field(1.0, gt=0)
+
+
+class AltitudeSpec(Frozen):
+    """altitude error -> pitch command; bank compensation adds k_bank (1/cos(phi) - 1)."""
+
+    pid: PIDSpec
+    pitch_limit_deg: float = Field(gt=0, le=45)
+    k_bank: float = 0.0
+
+
+class FittedModel(Frozen):
+    """A fitted inner-loop model: num/den in s (descending powers) and a delay."""
+
+    num: tuple[float, ...]
+    den: tuple[float, ...]
+    delay_s: float = 0.0
+
+
+class Identified(Frozen):
+    """Bandwidths identified from time responses at a trim point (``uavtrack-sim identify``)."""
+
+    airspeed_mps: float
+    altitude_m: float
+    airspeed_bw_hz: float = Field(gt=0)
+    heading_bw_hz: float = Field(gt=0)
+    altitude_bw_hz: float = Field(gt=0)
+    airspeed_model: FittedModel | None = None
+    heading_model: FittedModel | None = None
+    altitude_model: FittedModel | None = None
+
+
+class AutopilotProfile(Frozen):
+    envelope: EnvelopeSpec
+    rate_divisor: int = Field(1, ge=1)  # autopilot runs every N sim ticks
+    airspeed: PIDSpec
+    heading: HeadingSpec
+    roll: PIDSpec
+    yaw: YawSpec
+    altitude: AltitudeSpec
+    pitch: PIDSpec
+    identified: Identified | None = None
+
+
+def profile_path(aircraft: str) -> Path:
+    return MODELS_DIR / aircraft / PROFILE_NAME
+
+
+def load_profile(path: Path) -> AutopilotProfile:
+    with open(path) as f:
+        return AutopilotProfile.model_validate(yaml.safe_load(f))
+
+
+def write_identified(path: Path, identified: Identified) -> None:
+    """Store identified bandwidths in a profile, keeping everything else as it was."""
+    raw = yaml.safe_load(path.read_text())
+    raw["identified"] = identified.model_dump()
+    AutopilotProfile.model_validate(raw)
+    header = "".join(line for line in path.read_text().splitlines(True) if line.startswith("#"))
+    with open(path, "w") as f:
+        f.write(header)
+        yaml.safe_dump(raw, f, sort_keys=False, default_flow_style=None)

@@ -1,0 +1,176 @@
+"""Frequency-response identification from time responses (pure numerics, no JSBSim).
+
+estimate_frf:  H(f) = P_uy(f) / P_uu(f) from cross/auto spectra (scipy.signal.csd/welch)
+fit_model:     a low-order continuous model K * G(s) * exp(-s T) fitted to H (least squares on
+               the relative complex error), first or second order, with or without a delay;
+               the simplest model within 10 % of the best residual is kept
+bandwidth_hz:  -3.01 dB (|G| = |G(0)|/sqrt 2) frequency of a fitted model (a delay leaves the
+               magnitude unchanged)
+step_metrics:  10-90 % rise time, overshoot, 2 % settling time
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import optimize, signal
+
+HALF_POWER = 1.0 / math.sqrt(2.0)
+
+
+@dataclass(frozen=True)
+class FRF:
+    f_hz: np.ndarray
+    h: np.ndarray  # complex
+    coherence: np.ndarray
+
+
+@dataclass(frozen=True)
+class FittedTF:
+    """K * G(s) * exp(-s delay), G = w/(s + w) or wn^2/(s^2 + 2 zeta wn s + wn^2)."""
+
+    order: int
+    gain: float
+    wn_radps: float
+    zeta: float  # 1.0 for first order (unused)
+    delay_s: float
+    cost: float
+
+    def num_den(self) -> tuple[list[float], list[float]]:
+        w = self.wn_radps
+        if self.order == 1:
+            return [self.gain * w], [1.0, w]
+        return [self.gain * w * w], [1.0, 2.0 * self.zeta * w, w * w]
+
+    def response(self, f_hz: np.ndarray) -> np.ndarray:
+        s = 2j * np.pi * np.asarray(f_hz)
+        num, den = self.num_den()
+        return np.polyval(num, s) / np.polyval(den, s) * np.exp(-s * self.delay_s)
+
+
+def estimate_frf(u: np.ndarray, y: np.ndarray, fs_hz: float) -> FRF:
+    """H = P_uy / P_uu over the whole record (one boxcar segment: the experiment starts and ends
+    at rest, so there is no leakage). Deviations are taken from the initial values. With a
+    single segment the magnitude-squared coherence is 1 by construction, so each bin is weighted
+    instead by its share of the input energy (returned in ``coherence``, scaled to [0, 1]).
+    """
+    u = np.asarray(u, float) - u[0]
+    y = np.asarray(y, float) - y[0]
+    n = len(u)
+    kw = dict(fs=fs_hz, nperseg=n, window="boxcar", detrend=False)
+    f, puy = signal.csd(u, y, **kw)
+    _, puu = signal.welch(u, **kw)
+    keep = f > 0
+    energy = puu[keep] / puu[keep].max()
+    return FRF(f[keep], puy[keep] / puu[keep], np.sqrt(energy))
+
+
+def _model(p: np.ndarray, order: int, delay: bool, f_hz: np.ndarray) -> np.ndarray:
+    s = 2j * np.pi * f_hz
+    gain, log_w = p[0], p[1]
+    w = math.exp(log_w)
+    if order == 1:
+        g = gain * w / (s + w)
+        t = p[2] if delay else 0.0
+    else:
+        zeta = p[2]
+        g = gain * w * w / (s * s + 2 * zeta * w * s + w * w)
+        t = p[3] if delay else 0.0
+    return g * np.exp(-s * t)
+
+
+def fit_model(
+    frf: FRF, f_min_hz: float = 0.0, f_max_hz: float | None = None, min_weight: float = 0.05
+) -> FittedTF:
+    """Fit the four candidate structures over the excited band; keep the simplest whose cost is
+    within 5 % of the best (a delay or a second pole must earn its place)."""
+    sel = (frf.coherence >= min_weight) & (frf.f_hz >= f_min_hz)
+    if f_max_hz is not None:
+        sel &= frf.f_hz <= f_max_hz
+    f, h = frf.f_hz[sel], frf.h[sel]
+    if f.size < 5:
+        raise ValueError(f"too few coherent frequency points ({f.size}) to fit a model")
+    wt = frf.coherence[sel] / np.abs(h)
+    g0 = float(np.abs(h[0]))
+    # initial bandwidth guess: first crossing of the half-power level
+    below = np.nonzero(np.abs(h) < HALF_POWER * g0)[0]
+    w0 = 2 * np.pi * (f[below[0]] if below.size else f[-1])
+    fits: list[FittedTF] = []
+    for order, delay in ((1, False), (1, True), (2, False), (2, True)):
+        p0 = [g0, math.log(w0)] + ([0.7] if order == 2 else []) + ([0.05] if delay else [])
+        lo = [0.0, math.log(1e-3)] + ([0.05] if order == 2 else []) + ([0.0] if delay else [])
+        hi = [10.0, math.log(1e3)] + ([3.0] if order == 2 else []) + ([2.0] if delay else [])
+
+        def res(p, order=order, delay=delay):
+            e = (_model(p, order, delay, f) - h) * wt
+            return np.concatenate([e.real, e.imag])
+
+        sol = optimize.least_squares(res, p0, bounds=(lo, hi))
+        p = sol.x
+        fits.append(
+            FittedTF(
+                order=order,
+                gain=float(p[0]),
+                wn_radps=math.exp(p[1]),
+                zeta=float(p[2]) if order == 2 else 1.0,
+                delay_s=float(p[-1]) if delay else 0.0,
+                cost=float(sol.cost),
+            )
+        )
+    best = min(fit.cost for fit in fits)
+    return next(fit for fit in fits if fit.cost <= 1.05 * best + 1e-12)
+
+
+def bandwidth_hz(model: FittedTF) -> float:
+    """Frequency where |G| falls to |G(0)|/sqrt(2) (-3.01 dB)."""
+    g0 = abs(model.gain)
+
+    def excess(log_f: float) -> float:
+        return float(np.abs(model.response(np.array([math.exp(log_f)]))[0])) - HALF_POWER * g0
+
+    return math.exp(optimize.brentq(excess, math.log(1e-4), math.log(1e3)))
+
+
+@dataclass(frozen=True)
+class StepMetrics:
+    rise_time_s: float  # 10 -> 90 % of the step
+    overshoot_pct: float
+    settling_time_s: float  # last exit from +-2 % of the step
+
+
+def step_metrics(t_s: np.ndarray, y: np.ndarray, y0: float, step: float) -> StepMetrics:
+    x = (np.asarray(y) - y0) / step
+    t = np.asarray(t_s) - t_s[0]
+    i10 = int(np.argmax(x >= 0.1))
+    i90 = int(np.argmax(x >= 0.9))
+    out = np.nonzero(np.abs(x - 1.0) > 0.02)[0]
+    settle = float(t[out[-1] + 1]) if out.size and out[-1] + 1 < t.size else float(t[-1])
+    return StepMetrics(
+        rise_time_s=float(t[i90] - t[i10]) if x.max() >= 0.9 else math.nan,
+        overshoot_pct=max(0.0, float(x.max() - 1.0) * 100.0),
+        settling_time_s=settle if out.size else 0.0,
+    )
+
+
+def log_chirp(
+    t_s: np.ndarray, f0_hz: float, f1_hz: float, amplitude: float, rest_frac: float = 0.15
+) -> np.ndarray:
+    """A logarithmic sine sweep from f0 to f1, starting at zero, over the first (1 - rest_frac)
+    of the record, then zero so the response comes back to rest (no leakage in the FRF)."""
+    t_end = t_s[-1] * (1.0 - rest_frac)
+    c = amplitude * np.sin(
+        2
+        * np.pi
+        * f0_hz
+        * t_end
+        / math.log(f1_hz / f0_hz)
+        * (np.power(f1_hz / f0_hz, np.minimum(t_s, t_end) / t_end) - 1.0)
+    )
+    c[t_s > t_end] = 0.0
+    # end on a zero crossing: cut after the last sign change
+    last = np.nonzero(np.diff(np.signbit(c[t_s <= t_end])))[0]
+    if last.size:
+        c[last[-1] + 1 :] = 0.0
+    return c

@@ -1,0 +1,91 @@
+"""Autopilots on JSBSim: identified bandwidths (and that the shipped profile is not stale),
+the linearised cross-check, step overshoot, altitude hold in a banked turn, feedforward."""
+
+import math
+
+import numpy as np
+import pytest
+import yaml
+from pydantic import ValidationError
+
+from autopilot.profile import AutopilotProfile, load_profile, profile_path
+from tracker.angles import wrap_pi
+from tracker.cmd_identify import run_identification
+from tracker.jsbsim_aircraft import JSBSimAircraft
+from tracker.messages import AutopilotCommand
+
+pytestmark = pytest.mark.jsbsim
+G = 9.80665
+
+
+@pytest.fixture(scope="module")
+def profile():
+    return load_profile(profile_path("aerosonde"))
+
+
+@pytest.fixture(scope="module")
+def identified():
+    return run_identification("aerosonde", 25.0, 300.0)[1]
+
+
+def test_shipped_profile_holds_current_identified_bandwidths(profile, identified):
+    shipped = profile.identified
+    assert shipped is not None, "run: uavtrack-sim identify --write-profile"
+    for name in ("airspeed", "heading", "altitude"):
+        assert identified[f"{name}_bw_hz"] == pytest.approx(
+            getattr(shipped, f"{name}_bw_hz"), rel=0.05
+        ), f"{name} bandwidth is stale: run uavtrack-sim identify --write-profile"
+
+
+def test_bandwidths_meet_the_papers_autopilots_with_small_overshoot(identified):
+    assert identified["airspeed_bw_hz"] >= 0.3
+    assert identified["heading_bw_hz"] >= 0.2
+    assert identified["airspeed_step"]["overshoot_pct"] <= 10.0
+    assert identified["heading_step"]["overshoot_pct"] <= 10.0
+
+
+def test_linearised_closed_loop_agrees_with_identification_within_20_percent(identified):
+    assert identified["linearized_stable"]
+    for name in ("airspeed", "heading", "altitude"):
+        assert abs(identified[f"linearized_vs_identified_{name}"]) <= 0.20, name
+
+
+def fly(profile, cmd, seconds, v=25.0, h=300.0):
+    ac = JSBSimAircraft("aerosonde", profile, 1 / 120)
+    ac.trim_and_start(0.0, 0.0, h, v, 0.0)
+    states = [ac.step(cmd) for _ in range(round(seconds * 120))]
+    return ac, states
+
+
+def test_altitude_holds_within_3_m_through_a_30_deg_bank_heading_change(profile):
+    p30 = profile.model_copy(
+        update={"heading": profile.heading.model_copy(update={"bank_limit_deg": 30.0})}
+    )
+    _, states = fly(p30, AutopilotCommand(25.0, math.radians(150.0), 300.0), 30.0)
+    bank = np.degrees([abs(s.phi_rad) for s in states])
+    assert bank.max() > 28.0  # the turn really flew at the bank limit
+    assert max(abs(s.altitude_m - 300.0) for s in states) < 3.0
+    assert abs(states[-1].psi_rad - math.radians(150.0)) < math.radians(1.0)
+
+
+def test_turn_rate_feedforward_sets_the_coordinated_bank(profile):
+    w = 0.05
+    # command a heading ramp, with the feedforward: the bank settles at atan(V w / g)
+    ac = JSBSimAircraft("aerosonde", profile, 1 / 120)
+    ac.trim_and_start(0.0, 0.0, 300.0, 25.0, 0.0)
+    for k in range(60 * 120):
+        s = ac.step(AutopilotCommand(25.0, w * k / 120, 300.0, turn_rate_ff_radps=w))
+    lag = wrap_pi(w * 60.0 - s.psi_rad)
+    assert math.degrees(s.phi_rad) == pytest.approx(math.degrees(math.atan(25 * w / G)), abs=0.5)
+    assert abs(lag) < 0.01  # no ramp lag: the feedforward removes it
+
+
+def test_profile_with_unknown_key_or_bad_limits_is_rejected(profile):
+    raw = yaml.safe_load(profile_path("aerosonde").read_text())
+    raw["heading"]["gain_typo"] = 1.0
+    with pytest.raises(ValidationError, match="gain_typo"):
+        AutopilotProfile.model_validate(raw)
+    raw["heading"].pop("gain_typo")
+    raw["envelope"] = {"v_min_mps": 35.0, "v_max_mps": 20.0}
+    with pytest.raises(ValidationError, match="v_min_mps"):
+        AutopilotProfile.model_validate(raw)

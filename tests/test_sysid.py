@@ -1,0 +1,59 @@
+"""The identifier recovers known bandwidths from noisy time responses (python-control truth)."""
+
+import math
+
+import control
+import numpy as np
+import pytest
+
+from autopilot.sysid import bandwidth_hz, estimate_frf, fit_model, log_chirp, step_metrics
+from tracker.kinematic import inner_loop_tf
+
+FS = 50.0
+HALF_POWER_DB = -20 * math.log10(math.sqrt(2))
+
+
+def identify(sys, f1_hz, seed=0, duration_s=200.0):
+    t = np.arange(0.0, duration_s, 1 / FS)
+    u = log_chirp(t, 0.01, f1_hz, 1.0)
+    y = control.forced_response(sys, t, u).outputs
+    rng = np.random.default_rng(seed)
+    y_noisy = y + 0.05 * np.std(y) * rng.standard_normal(y.size)  # 5 % measurement noise
+    model = fit_model(estimate_frf(u, y_noisy, FS), f_min_hz=0.01, f_max_hz=f1_hz)
+    return bandwidth_hz(model), model
+
+
+@pytest.mark.parametrize(
+    "bw_hz, order, zeta, delay_s",
+    [
+        (0.3, 1, 0.7, 0.0),
+        (0.2, 2, 0.5, 0.0),
+        (0.2, 2, 0.7, 0.0),
+        (0.3, 2, 1.0, 0.0),
+        (0.3, 1, 0.7, 0.2),
+        (0.2, 2, 0.7, 0.3),
+    ],
+)
+def test_identifier_recovers_known_bandwidth_within_3_percent(bw_hz, order, zeta, delay_s):
+    truth = inner_loop_tf(bw_hz, order, zeta, delay_s)
+    assert control.bandwidth(truth, dbdrop=HALF_POWER_DB) / (2 * math.pi) == pytest.approx(
+        bw_hz, rel=1e-3
+    )
+    est, model = identify(truth, f1_hz=4 * bw_hz)
+    assert est == pytest.approx(bw_hz, rel=0.03)
+    if delay_s:
+        assert model.delay_s == pytest.approx(delay_s, abs=0.1)
+
+
+def test_step_metrics_of_a_second_order_system():
+    zeta = 0.5
+    sys = control.tf([1.0], [1.0, 2 * zeta, 1.0])
+    t = np.linspace(0, 40, 4001)
+    y = control.step_response(sys, t).outputs
+    m = step_metrics(t, y, 0.0, 1.0)
+    assert m.overshoot_pct == pytest.approx(
+        100 * math.exp(-math.pi * zeta / math.sqrt(1 - zeta**2)), rel=0.01
+    )
+    info = control.step_info(sys, T=t)
+    assert m.rise_time_s == pytest.approx(info["RiseTime"], abs=0.02)
+    assert m.settling_time_s == pytest.approx(info["SettlingTime"], abs=0.05)

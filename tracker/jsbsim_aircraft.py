@@ -1,0 +1,53 @@
+"""The JSBSim aircraft as the loop sees it: autopilot + flight model, commands -> state."""
+
+from __future__ import annotations
+
+from aircraft.jsbsim_plant import DEFAULT_ORIGIN, JSBSimPlant, Origin
+from aircraft.trim import TrimResult, trim
+from autopilot.autopilot import Autopilot, SurfaceCommand, Trim
+from autopilot.profile import AutopilotProfile
+from tracker.messages import AircraftState, AutopilotCommand
+
+
+class JSBSimAircraft:
+    """Steps JSBSim one sim tick per call with the autopilot closing the inner loops."""
+
+    def __init__(
+        self,
+        aircraft: str,
+        profile: AutopilotProfile,
+        dt_s: float,
+        origin: Origin = DEFAULT_ORIGIN,
+        seed: int = 0,
+    ):
+        self.plant = JSBSimPlant(aircraft, dt_s, origin, seed)
+        self.profile = profile
+        self.dt_s = dt_s
+        self.autopilot: Autopilot | None = None
+        self.trim: TrimResult | None = None
+        self.last: SurfaceCommand | None = None
+        self._state: AircraftState | None = None
+
+    def trim_and_start(
+        self, x_m: float, y_m: float, altitude_m: float, airspeed_mps: float, psi_rad: float
+    ) -> AircraftState:
+        """Trim straight-and-level at the pose and start the autopilot bumplessly there."""
+        self.trim = trim(self.plant, airspeed_mps, altitude_m, psi_rad, x_m=x_m, y_m=y_m)
+        t = self.trim
+        self.autopilot = Autopilot(
+            self.profile,
+            Trim(t.throttle, t.elevator, t.aileron, t.rudder, t.theta_rad),
+            self.dt_s,
+        )
+        self.plant.command(t.throttle, t.elevator, t.aileron, t.rudder)
+        self._state = self.plant.state()
+        self.autopilot.start(self._state)
+        return self._state
+
+    def step(self, cmd: AutopilotCommand) -> AircraftState:
+        out = self.autopilot.step(cmd, self._state)
+        self.plant.command(out.throttle_norm, out.elevator_norm, out.aileron_norm, out.rudder_norm)
+        self.plant.run()
+        self.last = out
+        self._state = self.plant.state()
+        return self._state
