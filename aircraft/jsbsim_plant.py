@@ -31,6 +31,7 @@ FT = 0.3048  # m per ft
 DEG = math.pi / 180.0
 WGS84_A_M = 6378137.0
 WGS84_E2 = 6.69437999014e-3
+EARTH_RATE_RADPS = 7.292115e-5
 
 
 @dataclass(frozen=True, slots=True)
@@ -283,6 +284,10 @@ class JSBSimPlant:
     def latlon_of(self, x_m: float, y_m: float) -> tuple[float, float]:
         r_n, r_e = self._radii
         return self.origin.lat_deg * DEG + x_m / r_n, self.origin.lon_deg * DEG + y_m / r_e
+
+    def earth_rotation_east_m(self, seconds: float) -> float:
+        """How far east the ground moves under a point frozen in inertial space, m."""
+        return EARTH_RATE_RADPS * seconds * self._radii[1]
 
     def initialise(
         self,

@@ -110,24 +110,15 @@ def trim(
     n_settle = max(1, round(settle_s / plant.dt_s))
     evals = 0
 
-    def apply(z: np.ndarray) -> dict[str, float]:
-        nonlocal evals
-        evals += 1
-        v = dict(zip(names, z, strict=True))
+    def place(v: dict[str, float], east_shift_m: float = 0.0) -> dict[str, float]:
+        """Set the candidate point through the initial conditions (integrators running)."""
         beta = v.get("beta", 0.0)
         phi = v.get("bank", bank_rad or 0.0)
         w = v.get("turn_rate", turn_rate_radps or 0.0)
         plant.freeze(False)
-        plant.initialise(
-            x_m,
-            y_m,
-            altitude_m,
-            airspeed_mps,
-            psi_rad,
-            alpha_rad=v["alpha"],
-            beta_rad=beta,
-            phi_rad=phi,
-        )
+        kw = dict(alpha_rad=v["alpha"], beta_rad=beta, phi_rad=phi)
+        y = y_m + east_shift_m
+        plant.initialise(x_m, y, altitude_m, airspeed_mps, psi_rad, **kw)
         theta = plant.get("theta")
         if w:
             pqr = (
@@ -135,21 +126,18 @@ def trim(
                 w * math.sin(phi) * math.cos(theta),
                 w * math.cos(phi) * math.cos(theta),
             )
-            plant.initialise(
-                x_m,
-                y_m,
-                altitude_m,
-                airspeed_mps,
-                psi_rad,
-                alpha_rad=v["alpha"],
-                beta_rad=beta,
-                phi_rad=phi,
-                pqr_radps=pqr,
-            )
+            plant.initialise(x_m, y, altitude_m, airspeed_mps, psi_rad, pqr_radps=pqr, **kw)
+        return {**v, "beta": beta, "bank": phi, "turn_rate": w, "theta": theta}
+
+    def apply(z: np.ndarray, east_shift_m: float = 0.0) -> dict[str, float]:
+        """Place, freeze, command and let only the propeller and actuators settle."""
+        nonlocal evals
+        evals += 1
+        v = place(dict(zip(names, z, strict=True)), east_shift_m)
         plant.freeze(True)
         plant.command(v["throttle"], v["elevator"], v["aileron"], v["rudder"])
         plant.run(n_settle)
-        return {**v, "beta": beta, "bank": phi, "turn_rate": w, "theta": theta}
+        return v
 
     def residual(z: np.ndarray) -> np.ndarray:
         apply(z)
@@ -182,7 +170,10 @@ def trim(
         for n, z, a, b, d in zip(names, sol.x, lo, hi, near, strict=True)
         if z < a + d or z > b - d
     ]
-    final = apply(np.clip(sol.x, lo, hi))
+    # While frozen the inertial position stands still and the Earth turns under it (~480 m
+    # of longitude in 1.5 s at 47 deg N). run_ic resets the propeller speed, so the final point
+    # cannot be placed again after settling: it is placed that far east beforehand instead.
+    final = apply(np.clip(sol.x, lo, hi), plant.earth_rotation_east_m(n_settle * plant.dt_s))
     res = plant.body_accelerations()
     plant.freeze(False)
     worst = float(np.max(np.abs(res)))

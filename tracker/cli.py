@@ -13,6 +13,7 @@ from collections.abc import Callable, Sequence
 
 from tracker.cmd_aircraft import add_modes, add_trim
 from tracker.cmd_identify import add_identify
+from tracker.cmd_run import add_run
 from tracker.errors import UserError
 
 EXIT_USAGE = 2
@@ -64,6 +65,7 @@ def _add_design(sub: argparse._SubParsersAction) -> None:
 
 
 ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
+    add_run,
     _add_design,
     add_trim,
     add_modes,

@@ -6,7 +6,7 @@ aircraft (inner loops + plant) step. Observers only watch. t_k = k / f_sim, neve
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -23,6 +23,14 @@ from tracker.messages import (
 from tracker.sensors import PoseSensor
 
 RATE_RTOL = 1e-9
+
+
+class Diverged(RuntimeError):
+    """The flight left its safe envelope (NaN, ground contact, stall held, attitude)."""
+
+    def __init__(self, k: int, t_s: float, reason: str):
+        super().__init__(f"diverged at t = {t_s:.2f} s: {reason}")
+        self.k, self.t_s, self.reason = k, t_s, reason
 
 
 def integer_ratio(num_hz: float, den_hz: float, what: str) -> int:
@@ -72,9 +80,12 @@ class Aircraft(Protocol):
 
 
 class Observer(Protocol):
+    """Watches the loop; never changes it. ``surfaces`` is the autopilot's last output (its
+    surface commands and bank/pitch setpoints), None for aircraft without one."""
+
     def on_control(self, sample: TrackerSample) -> None: ...
 
-    def on_tick(self, k: int, state: AircraftState, cmd: AutopilotCommand) -> None: ...
+    def on_tick(self, k: int, state: AircraftState, cmd: AutopilotCommand, surfaces) -> None: ...
 
 
 def tracker_sample(
@@ -132,12 +143,14 @@ def run_loop(
     cfg: LoopConfig,
     n_ticks: int,
     observers: Sequence[Observer] = (),
+    guard: Callable[[AircraftState], str | None] | None = None,
 ) -> AircraftState:
     """Run ticks 0..n_ticks (the state at tick n_ticks is observed, not stepped past).
 
     The generator must be at tick 0; it is advanced f_s/f_c steps per control sample so every
-    reference pose is aligned with a control sample (eq. 29). Exceptions from the aircraft
-    (divergence) propagate after the observers have seen everything up to that tick.
+    reference pose is aligned with a control sample (eq. 29). ``guard`` inspects every state
+    and returns a reason to stop (divergence): ``Diverged`` is raised after the observers have
+    seen that tick. Exceptions from the aircraft propagate the same way.
     """
     n_c = cfg.rates.ticks_per_control
     n_g = cfg.rates.gen_steps_per_control
@@ -162,8 +175,11 @@ def run_loop(
             sample = tracker_sample(ref, meas, state, out, cfg.gains)
             for obs in observers:
                 obs.on_control(sample)
+        surfaces = getattr(aircraft, "last", None)
         for obs in observers:
-            obs.on_tick(k, state, cmd)
+            obs.on_tick(k, state, cmd, surfaces)
+        if guard is not None and (reason := guard(state)) is not None:
+            raise Diverged(k, state.t_s, reason)
         if k < n_ticks:
             state = aircraft.step(cmd)
     return state

@@ -28,7 +28,7 @@ class Recorder:
     def on_control(self, sample: TrackerSample) -> None:
         self.samples.append(sample)
 
-    def on_tick(self, k: int, state: AircraftState, cmd: AutopilotCommand) -> None:
+    def on_tick(self, k: int, state: AircraftState, cmd: AutopilotCommand, surfaces) -> None:
         if k % self._n_c == 0:
             self.airspeed_mps.append(state.airspeed_mps)
             self.altitude_m.append(state.altitude_m)

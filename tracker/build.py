@@ -1,0 +1,162 @@
+"""From a validated scenario to the loop's parts: aircraft, generator, sensor, gains."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from tracker.design import Design, design_gains
+from tracker.error import pose_from_error
+from tracker.generator import ReferenceGenerator
+from tracker.kinematic import KinematicAircraft, inner_loop_tf
+from tracker.law import Envelope, Gains
+from tracker.loop import Aircraft, LoopConfig
+from tracker.messages import AircraftState, PoseMeasurement, TrackingError
+from tracker.scenario import Scenario, ScenarioError
+from tracker.sensors import NoiseSpec, PoseSensor, split_seed
+
+NOISE_SOURCES = ("gps", "heading", "jsbsim")  # append only: the order fixes the streams
+PAPER_ENVELOPE = Envelope(20.0, 35.0)
+STALL_ALPHA_RAD = 0.40
+STALL_HOLD_S = 2.0
+
+
+@dataclass
+class Built:
+    aircraft: Aircraft
+    initial: AircraftState
+    generator: ReferenceGenerator
+    sensor: PoseSensor
+    loop: LoopConfig
+    design: Design
+    bandwidths_hz: tuple[float, float]
+    bandwidth_source: str
+    trim: dict | None
+    guard: object
+
+
+def _profile(scn: Scenario):
+    from autopilot.profile import load_profile, profile_path
+
+    path = Path(scn.profile) if scn.profile else profile_path(scn.aircraft)
+    if not path.is_file():
+        raise ScenarioError(f"profile: no autopilot profile for {scn.aircraft!r} ({path})")
+    return load_profile(path)
+
+
+def build(scn: Scenario) -> Built:
+    rngs = split_seed(scn.seed, NOISE_SOURCES)
+    t = scn.trajectory
+    gen = ReferenceGenerator(
+        t.start.x_m, t.start.y_m, math.radians(t.start.psi_deg), scn.segments(), t.fs_hz, t.method
+    )
+    ref0 = gen.pose()
+    init = scn.initial
+    if init.tracking_error is not None:
+        e = init.tracking_error
+        pose = pose_from_error(ref0, TrackingError(e.x_e_m, e.y_e_m, e.psi_e_rad))
+    else:
+        p = init.pose
+        pose = PoseMeasurement(p.x_m, p.y_m, math.radians(p.psi_deg))
+    v0 = init.airspeed_mps or ref0.v_mps
+    dt = scn.rates.dt_s
+    trim = None
+    if scn.aircraft == "kinematic":
+        k = scn.kinematic
+        ac = KinematicAircraft(
+            inner_loop_tf(k.airspeed_bw_hz, k.order, k.zeta, k.delay_s),
+            inner_loop_tf(k.heading_bw_hz, k.order, k.zeta, k.delay_s),
+            dt,
+        )
+        s0 = ac.reset(pose.x_m, pose.y_m, pose.psi_rad, v0, scn.altitude_m)
+        bw, source = (k.airspeed_bw_hz, k.heading_bw_hz), "kinematic inner loops"
+        env = PAPER_ENVELOPE
+        guard = _nan_guard
+    else:
+        from aircraft.jsbsim_plant import Origin
+        from tracker.jsbsim_aircraft import JSBSimAircraft
+
+        prof = _profile(scn)
+        env = Envelope(prof.envelope.v_min_mps, prof.envelope.v_max_mps)
+        if prof.identified is None:
+            raise ScenarioError(
+                "profile: no identified bandwidths (run uavtrack-sim identify --write-profile)"
+            )
+        bw = (prof.identified.airspeed_bw_hz, prof.identified.heading_bw_hz)
+        source = (
+            f"identified at {prof.identified.airspeed_mps:g} m/s, {prof.identified.altitude_m:g} m"
+        )
+        seed = int(rngs["jsbsim"].integers(2**31 - 1))
+        ac = JSBSimAircraft(
+            scn.aircraft, prof, dt, Origin(scn.origin.lat_deg, scn.origin.lon_deg), seed
+        )
+        w = scn.wind
+        ac.plant.set_wind_ned(w.north_mps, w.east_mps, w.down_mps)
+        s0 = ac.trim_and_start(pose.x_m, pose.y_m, scn.altitude_m, v0, pose.psi_rad)
+        if scn.turbulence.severity:
+            ac.plant.set_turbulence(scn.turbulence.severity, scn.turbulence.wind_at_20ft_mps, seed)
+        trim = ac.trim.as_dict()
+        guard = JSBSimGuard(dt)
+    if scn.tracker.envelope is not None:
+        env = Envelope(scn.tracker.envelope.v_min_mps, scn.tracker.envelope.v_max_mps)
+    scn.check_envelope(env.v_min_mps, env.v_max_mps)
+    gains_spec = scn.tracker.gains
+    v_r_max = gen.u.v_r_range_mps[1]
+    design = design_gains(
+        bw[0],
+        bw[1],
+        v_r_max,
+        kx=None if gains_spec == "auto" else gains_spec.k_x,
+        ky=None if gains_spec == "auto" else gains_spec.k_y,
+        fc_hz=scn.tracker.fc_hz,
+        fs_hz=t.fs_hz,
+        omega_r_max_radps=gen.u.omega_r_max_radps,
+        fraction=scn.tracker.design_fraction,
+    )
+    gps_every = 1 if scn.noise.gps_hz is None else round(scn.tracker.fc_hz / scn.noise.gps_hz)
+    n = scn.noise
+    sensor = PoseSensor(
+        NoiseSpec(
+            n.sigma_x_m, n.sigma_y_m, n.sigma_psi_rad, n.bias_x_m, n.bias_y_m, n.bias_psi_rad
+        ),
+        rngs["gps"],
+        rngs["heading"],
+        gps_every,
+    )
+    loop = LoopConfig(
+        scn.rates,
+        Gains(design.kx, design.ky),
+        env,
+        scn.altitude_m,
+        scn.tracker.turn_rate_feedforward,
+    )
+    return Built(ac, s0, gen, sensor, loop, design, bw, source, trim, guard)
+
+
+def _nan_guard(s: AircraftState) -> str | None:
+    if not (math.isfinite(s.x_m) and math.isfinite(s.y_m) and math.isfinite(s.airspeed_mps)):
+        return "state is not finite (NaN)"
+    return None
+
+
+class JSBSimGuard:
+    """Stops a flight that diverged: NaN, ground contact, stall held, attitude beyond limits."""
+
+    def __init__(self, dt_s: float):
+        self._stall_ticks = round(STALL_HOLD_S / dt_s)
+        self._stalled = 0
+
+    def __call__(self, s: AircraftState) -> str | None:
+        if (reason := _nan_guard(s)) is not None:
+            return reason
+        if s.altitude_m < 2.0:
+            return f"ground contact (altitude {s.altitude_m:.1f} m)"
+        if abs(s.phi_rad) > math.radians(80):
+            return f"bank {math.degrees(s.phi_rad):.0f} deg beyond 80 deg"
+        if abs(s.theta_rad) > math.radians(60):
+            return f"pitch {math.degrees(s.theta_rad):.0f} deg beyond 60 deg"
+        self._stalled = self._stalled + 1 if s.alpha_rad > STALL_ALPHA_RAD else 0
+        if self._stalled > self._stall_ticks:
+            return f"stall held for {STALL_HOLD_S:g} s (alpha {math.degrees(s.alpha_rad):.0f} deg)"
+        return None

@@ -1,0 +1,74 @@
+"""``uavtrack-sim run scenario.yaml`` (or just ``uavtrack-sim scenario.yaml``)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from tracker.errors import UserError
+from tracker.report_text import table
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from tracker.run import prepare_out_dir, run_scenario
+    from tracker.scenario import ScenarioError, load_scenario, parse_overrides
+
+    try:
+        overrides = parse_overrides(args.set or [])
+        if args.seed is not None:
+            overrides.append(("seed", args.seed))
+        scn = load_scenario(args.scenario, overrides)
+        out = Path(args.out) if args.out else Path("runs") / Path(args.scenario).stem
+        prepare_out_dir(out, args.force)
+        res = run_scenario(scn, out, progress=not args.quiet)
+    except ScenarioError as exc:
+        raise UserError(str(exc)) from None
+    except ValueError as exc:  # e.g. an untrimmable initial condition
+        raise UserError(str(exc)) from None
+    s = res.summary
+    if not args.quiet:
+        m = s["metrics"] or {}
+        conv = m.get("time_to_converge_s")
+        rows = [
+            ("status", s["status"] + (f" ({s['reason']})" if s["reason"] else "")),
+            (
+                "gains k_x / k_y",
+                f"{s['gains']['k_x']:.4g} 1/s / {s['gains']['k_y']:.4g} 1/m "
+                f"({s['gains']['source']})",
+            ),
+            (
+                f"rms position error (t >= {m.get('t_settle_s', 0):g} s)",
+                f"{m.get('rms_pos_err_m', float('nan')):.3f} m",
+            ),
+            (
+                "rms x_e / y_e",
+                f"{m.get('rms_xe_m', float('nan')):.3f} / {m.get('rms_ye_m', float('nan')):.3f} m",
+            ),
+            ("mean y_e", f"{m.get('mean_ye_m', float('nan')):+.3f} m"),
+            ("rms psi_e", f"{m.get('rms_psie_rad', float('nan')):.4f} rad"),
+            ("max position error", f"{m.get('max_pos_err_m', float('nan')):.2f} m"),
+            ("time to converge (< 10 m)", "never" if conv is None else f"{conv:.1f} s"),
+            ("V_c saturated", f"{m.get('vc_saturated_frac', float('nan')):.1%}"),
+            ("sim / wall time", f"{s['sim_time_s']:.0f} s / {s['wall_time_s']:.2f} s"),
+            ("output", f"{out}/run.mcap, summary.json, fig5.png"),
+        ]
+        for v in s["design"]["violations"]:
+            rows.append(("design warning", v))
+        print(table(rows, f"{scn.name} (seed {scn.seed})"))
+    return res.exit_code
+
+
+def add_run(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("run", help="fly a scenario (also: uavtrack-sim scenario.yaml)")
+    p.add_argument("scenario", help="scenario YAML file")
+    p.add_argument("--out", help="output directory (default: runs/<scenario name>)")
+    p.add_argument("--seed", type=int, help="override the scenario's seed")
+    p.add_argument(
+        "--set",
+        action="append",
+        metavar="KEY=VALUE",
+        help="override a scenario key, e.g. --set tracker.fc_hz=10 (repeatable)",
+    )
+    p.add_argument("--quiet", action="store_true", help="no progress bar, no table")
+    p.add_argument("--force", action="store_true", help="overwrite a non-empty output directory")
+    p.set_defaults(func=_cmd_run)

@@ -1,0 +1,52 @@
+"""Protobuf schemas of our own log messages, built at run time from the message dataclasses.
+
+``uavtrack.TrackerSample`` (topic ``/tracker``) has exactly the fields of
+``tracker.messages.TrackerSample``; ``uavtrack.AircraftState`` (``/aircraft/state``) those of
+``AircraftState`` plus the autopilot's setpoints. All fields are doubles in SI units.
+"""
+
+from __future__ import annotations
+
+from dataclasses import fields
+
+from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
+
+from tracker.messages import AircraftState, TrackerSample
+
+PACKAGE = "uavtrack"
+SETPOINT_FIELDS = (
+    "airspeed_cmd_mps",
+    "heading_cmd_rad",
+    "altitude_cmd_m",
+    "bank_cmd_rad",
+    "pitch_cmd_rad",
+)
+TRACKER_FIELDS = tuple(f.name for f in fields(TrackerSample))
+STATE_FIELDS = tuple(f.name for f in fields(AircraftState)) + SETPOINT_FIELDS
+MESSAGES = {"TrackerSample": TRACKER_FIELDS, "AircraftState": STATE_FIELDS}
+
+
+def _build() -> dict[str, type]:
+    fdp = descriptor_pb2.FileDescriptorProto(
+        name="uavtrack.proto", package=PACKAGE, syntax="proto3"
+    )
+    for name, names in MESSAGES.items():
+        msg = fdp.message_type.add(name=name)
+        for i, field in enumerate(names, start=1):
+            msg.field.add(
+                name=field,
+                number=i,
+                type=descriptor_pb2.FieldDescriptorProto.TYPE_DOUBLE,
+                label=descriptor_pb2.FieldDescriptorProto.LABEL_OPTIONAL,
+            )
+    pool = descriptor_pool.DescriptorPool()
+    pool.Add(fdp)
+    return {
+        n: message_factory.GetMessageClass(pool.FindMessageTypeByName(f"{PACKAGE}.{n}"))
+        for n in MESSAGES
+    }
+
+
+_CLASSES = _build()
+TrackerSampleMsg = _CLASSES["TrackerSample"]
+AircraftStateMsg = _CLASSES["AircraftState"]

@@ -1,0 +1,192 @@
+"""Run one scenario end to end: build, fly, log to MCAP, summarise, plot.
+
+Whatever ends the flight (completion, divergence, Ctrl-C, a crash) the MCAP is finalised up to
+that moment and summary.json says how it ended. Exit status: 0 completed, 1 diverged or
+crashed, 130 interrupted.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import shutil
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from tracker.build import build
+from tracker.errors import UserError
+from tracker.law import low2010_law
+from tracker.loop import Diverged, run_loop
+from tracker.mcap_log import McapLogger
+from tracker.messages import TrackerSample
+from tracker.record import Recorder, compute_metrics
+from tracker.scenario import Scenario
+
+log = logging.getLogger("uavtrack.run")
+EXIT_OK, EXIT_FAILED, EXIT_INTERRUPTED = 0, 1, 130
+
+
+@dataclass
+class RunResult:
+    status: str  # completed | diverged | interrupted | error
+    exit_code: int
+    summary: dict = field(default_factory=dict)
+    out_dir: Path | None = None
+
+
+class SaturationWatcher:
+    """Logs an /events warning at each onset and end of Vc saturation."""
+
+    def __init__(self, logger: McapLogger | None):
+        self._log = logger
+        self._saturated = False
+
+    def on_control(self, s: TrackerSample) -> None:
+        sat = s.v_cmd_mps != s.v_cmd_unsat_mps
+        if sat != self._saturated and self._log is not None:
+            what = (
+                f"V_c saturated: eq. 22 asks {s.v_cmd_unsat_mps:.1f} m/s, envelope gives "
+                f"{s.v_cmd_mps:.1f} m/s"
+                if sat
+                else "V_c back inside the envelope"
+            )
+            self._log.event(s.t_s, "warning" if sat else "info", what)
+        self._saturated = sat
+
+    def on_tick(self, k, state, cmd, surfaces) -> None:
+        pass
+
+
+class Progress:
+    """A progress bar over simulated time (tqdm on stderr), updated every control sample."""
+
+    def __init__(self, duration_s: float, enabled: bool):
+        self._bar = None
+        if enabled:
+            from tqdm import tqdm
+
+            self._bar = tqdm(
+                total=round(duration_s),
+                unit="sim s",
+                mininterval=0.5,
+                dynamic_ncols=True,
+                leave=False,
+            )
+        self._shown = 0
+
+    def on_control(self, s: TrackerSample) -> None:
+        if self._bar is not None and int(s.t_s) > self._shown:
+            self._bar.update(int(s.t_s) - self._shown)
+            self._shown = int(s.t_s)
+
+    def on_tick(self, k, state, cmd, surfaces) -> None:
+        pass
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()
+
+
+def prepare_out_dir(out: Path, force: bool) -> None:
+    if out.exists() and any(out.iterdir()):
+        if not force:
+            raise UserError(
+                f"output directory {out} exists and is not empty (use --force "
+                "to overwrite, or --out DIR)"
+            )
+        shutil.rmtree(out)
+    out.mkdir(parents=True, exist_ok=True)
+
+
+def run_scenario(
+    scn: Scenario, out: Path | None, *, progress: bool = True, figure: bool = True
+) -> RunResult:
+    """Fly ``scn``; with ``out`` write run.mcap, summary.json and fig5.png there."""
+    wall0 = time.perf_counter()
+    b = build(scn)
+    rates = scn.rates
+    rec = Recorder(rates.ticks_per_control)
+    mcap = None
+    if out is not None:
+        mcap = McapLogger(
+            out / "run.mcap",
+            rates.sim_hz,
+            round(rates.sim_hz / (scn.log.state_hz or rates.sim_hz)),
+            round(rates.sim_hz / scn.log.pose_hz),
+            scn.altitude_m,
+        )
+        mcap.metadata("scenario", {"yaml": scn.to_yaml(), "seed": str(scn.seed), "name": scn.name})
+        for v in b.design.violations:
+            mcap.event(0.0, "warning", f"design: {v}")
+        mcap.event(
+            0.0,
+            "info",
+            f"gains k_x = {b.design.kx:.4g} 1/s, k_y = {b.design.ky:.4g} 1/m "
+            f"({b.design.gains_source}); B_v = {b.bandwidths_hz[0]:g} Hz, "
+            f"B_psi = {b.bandwidths_hz[1]:g} Hz ({b.bandwidth_source})",
+        )
+    bar = Progress(scn.duration_s, progress)
+    observers = [rec, SaturationWatcher(mcap), bar] + ([mcap] if mcap else [])
+    status, code, reason = "completed", EXIT_OK, ""
+    try:
+        run_loop(
+            b.aircraft,
+            b.initial,
+            b.generator,
+            b.sensor,
+            low2010_law,
+            b.loop,
+            scn.n_ticks,
+            observers,
+            b.guard,
+        )
+    except Diverged as exc:
+        status, code, reason = "diverged", EXIT_FAILED, str(exc)
+        if mcap:
+            mcap.event(exc.t_s, "error", str(exc))
+    except KeyboardInterrupt:
+        status, code, reason = "interrupted", EXIT_INTERRUPTED, "interrupted (Ctrl-C)"
+        if mcap and rec.samples:
+            mcap.event(rec.samples[-1].t_s, "error", reason)
+    except Exception as exc:  # a crash still leaves a finalised log and a summary
+        status, code, reason = "error", EXIT_FAILED, f"{type(exc).__name__}: {exc}"
+        log.exception("run crashed")
+        if mcap:
+            mcap.event(rec.samples[-1].t_s if rec.samples else 0.0, "error", reason)
+    finally:
+        bar.close()
+        if mcap:
+            mcap.close()
+    cols = rec.arrays()
+    metrics = compute_metrics(cols, scn.t_settle_s) if rec.samples else None
+    summary = {
+        "scenario": scn.name,
+        "status": status,
+        "reason": reason,
+        "seed": scn.seed,
+        "sim_time_s": float(cols["t_s"][-1]) if rec.samples else 0.0,
+        "wall_time_s": time.perf_counter() - wall0,
+        "metrics": metrics.as_dict() if metrics else None,
+        "gains": {"k_x": b.design.kx, "k_y": b.design.ky, "source": b.design.gains_source},
+        "bandwidths_hz": {
+            "airspeed": b.bandwidths_hz[0],
+            "heading": b.bandwidths_hz[1],
+            "source": b.bandwidth_source,
+        },
+        "design": b.design.as_dict(),
+        "trim": b.trim,
+        "log": {"file": "run.mcap", "messages": mcap.messages} if mcap else None,
+        "resolved_scenario": scn.model_dump(mode="json"),
+    }
+    if out is not None:
+        (out / "summary.json").write_text(json.dumps(summary, indent=2, default=float))
+        if figure and rec.samples:
+            from tracker.figures import plot_fig5
+
+            plot_fig5(
+                cols,
+                out / "fig5.png",
+                f"{scn.name}: k_x = {b.design.kx:.3g}, k_y = {b.design.ky:.3g}, seed {scn.seed}",
+            )
+    return RunResult(status, code, summary, out)

@@ -1,0 +1,261 @@
+"""Scenario files: YAML validated into frozen pydantic models (unknown keys are errors).
+
+Units are in the key names; degrees only where a key ends in ``_deg``. Every rate must be an
+integer division of the sim rate, and f_s a natural multiple of f_c (eq. 29): checked at load.
+A malformed scenario raises ``ScenarioError`` with one line naming the key and the reason.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from tracker.generator import Segment
+from tracker.loop import Rates, integer_ratio
+
+
+class ScenarioError(ValueError):
+    """A malformed scenario: ``str()`` is one line naming the key and the reason."""
+
+
+class Frozen(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class KinematicSpec(Frozen):
+    """Inner loops of the kinematic aircraft, eqs. (3)-(4)."""
+
+    airspeed_bw_hz: float = Field(0.3, gt=0)
+    heading_bw_hz: float = Field(0.2, gt=0)
+    order: Literal[1, 2] = 1
+    zeta: float = Field(0.7, gt=0)
+    delay_s: float = Field(0.0, ge=0)
+
+
+class OriginSpec(Frozen):
+    lat_deg: float = Field(47.0, ge=-89, le=89)
+    lon_deg: float = Field(8.0, ge=-180, le=180)
+
+
+class TrackingErrorSpec(Frozen):
+    """The paper's initial condition: the error (xe, ye, psie) to the reference start."""
+
+    x_e_m: float = 0.0
+    y_e_m: float = 0.0
+    psi_e_rad: float = 0.0
+
+
+class PoseSpec(Frozen):
+    x_m: float = 0.0
+    y_m: float = 0.0
+    psi_deg: float = 0.0
+
+
+class InitialSpec(Frozen):
+    """Either ``tracking_error`` (relative to the reference start) or an absolute ``pose``."""
+
+    tracking_error: TrackingErrorSpec | None = None
+    pose: PoseSpec | None = None
+    airspeed_mps: float | None = Field(None, gt=0)  # default: the reference's V_r at t = 0
+
+    @model_validator(mode="after")
+    def _one(self) -> InitialSpec:
+        if (self.tracking_error is None) == (self.pose is None):
+            raise ValueError("give exactly one of tracking_error or pose")
+        return self
+
+
+class SegmentSpec(Frozen):
+    duration_s: float = Field(gt=0)
+    v_r_mps: float = Field(gt=0)
+    omega_r_radps: float = 0.0
+    v_r_end_mps: float | None = Field(None, gt=0)
+    omega_r_end_radps: float | None = None
+
+    def segment(self) -> Segment:
+        return Segment(**self.model_dump())
+
+
+class TrajectorySpec(Frozen):
+    method: Literal["euler", "heun", "rk4"] = "rk4"
+    fs_hz: float = Field(5.0, gt=0)
+    start: PoseSpec = PoseSpec()
+    segments: tuple[SegmentSpec, ...] = Field(min_length=1)
+
+
+class GainsSpec(Frozen):
+    k_x: float = Field(gt=0)
+    k_y: float = Field(gt=0)
+
+
+class EnvelopeSpec(Frozen):
+    v_min_mps: float = Field(gt=0)
+    v_max_mps: float = Field(gt=0)
+
+    @model_validator(mode="after")
+    def _order(self) -> EnvelopeSpec:
+        if self.v_min_mps >= self.v_max_mps:
+            raise ValueError("v_min_mps must be below v_max_mps")
+        return self
+
+
+class TrackerSpec(Frozen):
+    gains: Literal["auto"] | GainsSpec = "auto"
+    fc_hz: float = Field(5.0, gt=0)
+    envelope: EnvelopeSpec | None = None  # default: the autopilot profile's envelope
+    turn_rate_feedforward: bool = False
+    design_fraction: float = Field(0.5, gt=0, lt=1)
+
+
+class NoiseSpecModel(Frozen):
+    sigma_x_m: float = Field(0.0, ge=0)
+    sigma_y_m: float = Field(0.0, ge=0)
+    sigma_psi_rad: float = Field(0.0, ge=0)
+    gps_hz: float | None = Field(None, gt=0)  # default: every control sample
+    bias_x_m: float = 0.0
+    bias_y_m: float = 0.0
+    bias_psi_rad: float = 0.0
+
+
+class WindSpec(Frozen):
+    """Steady wind, NED m/s, the direction the air moves TOWARD."""
+
+    north_mps: float = 0.0
+    east_mps: float = 0.0
+    down_mps: float = 0.0
+
+
+class TurbulenceSpec(Frozen):
+    severity: int = Field(0, ge=0, le=7)  # Milspec Dryden: 3 light, 4 moderate, 6 severe
+    wind_at_20ft_mps: float = Field(0.0, ge=0)
+
+
+class LogSpec(Frozen):
+    state_hz: float | None = Field(None, gt=0)  # /aircraft/state; default: the sim rate
+    pose_hz: float = Field(10.0, gt=0)  # /aircraft/pose, /reference/pose, /tf
+
+
+class Scenario(Frozen):
+    name: str = "scenario"
+    description: str = ""
+    aircraft: str = "aerosonde"  # ours, a bundled JSBSim name, an .xml path, or "kinematic"
+    profile: str | None = None  # autopilot profile YAML; default: the airframe's own
+    kinematic: KinematicSpec = KinematicSpec()
+    origin: OriginSpec = OriginSpec()
+    sim_hz: float = Field(120.0, gt=0)
+    duration_s: float = Field(gt=0)
+    seed: int = Field(0, ge=0)
+    altitude_m: float = Field(300.0, gt=0)
+    initial: InitialSpec
+    trajectory: TrajectorySpec
+    tracker: TrackerSpec = TrackerSpec()
+    noise: NoiseSpecModel = NoiseSpecModel()
+    wind: WindSpec = WindSpec()
+    turbulence: TurbulenceSpec = TurbulenceSpec()
+    t_settle_s: float = Field(100.0, ge=0)
+    log: LogSpec = LogSpec()
+
+    @model_validator(mode="after")
+    def _rates(self) -> Scenario:
+        try:
+            Rates(self.sim_hz, self.tracker.fc_hz, self.trajectory.fs_hz)
+        except ValueError as exc:
+            raise ValueError(f"rates: {exc}") from None
+        if self.noise.gps_hz is not None:
+            integer_ratio(self.tracker.fc_hz, self.noise.gps_hz, "tracker.fc_hz / noise.gps_hz")
+        integer_ratio(self.sim_hz, self.log.pose_hz, "sim_hz / log.pose_hz")
+        if self.log.state_hz is not None:
+            integer_ratio(self.sim_hz, self.log.state_hz, "sim_hz / log.state_hz")
+        if self.turbulence.severity and not self.turbulence.wind_at_20ft_mps:
+            raise ValueError("turbulence.wind_at_20ft_mps must be > 0 when severity > 0")
+        return self
+
+    @property
+    def rates(self) -> Rates:
+        return Rates(self.sim_hz, self.tracker.fc_hz, self.trajectory.fs_hz)
+
+    @property
+    def n_ticks(self) -> int:
+        return round(self.duration_s * self.sim_hz)
+
+    def segments(self) -> list[Segment]:
+        return [s.segment() for s in self.trajectory.segments]
+
+    def check_envelope(self, v_min_mps: float, v_max_mps: float) -> None:
+        """Every reference speed must lie inside the airspeed envelope."""
+        for i, s in enumerate(self.trajectory.segments):
+            for key, v in (("v_r_mps", s.v_r_mps), ("v_r_end_mps", s.v_r_end_mps)):
+                if v is not None and not v_min_mps <= v <= v_max_mps:
+                    raise ScenarioError(
+                        f"trajectory.segments.{i}.{key}: {v:g} m/s is outside the airspeed "
+                        f"envelope [{v_min_mps:g}, {v_max_mps:g}] m/s"
+                    )
+
+    def to_yaml(self) -> str:
+        return yaml.safe_dump(self.model_dump(mode="json"), sort_keys=False)
+
+
+def _set_dotted(raw: dict, dotted: str, value) -> None:
+    keys = dotted.split(".")
+    node = raw
+    for k in keys[:-1]:
+        if isinstance(node, list):
+            node = node[int(k)]
+            continue
+        node = node.setdefault(k, {})
+        if not isinstance(node, dict | list):
+            raise ScenarioError(f"{dotted}: {k} is not a section")
+    if isinstance(node, list):
+        node[int(keys[-1])] = value
+    else:
+        node[keys[-1]] = value
+
+
+def parse_overrides(items: list[str]) -> list[tuple[str, object]]:
+    out = []
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise ScenarioError(f"--set {item}: expected dotted.key=value")
+        out.append((key.strip(), yaml.safe_load(value)))
+    return out
+
+
+def _one_line(exc: ValidationError) -> str:
+    err = exc.errors()[0]
+    loc = ".".join(str(p) for p in err["loc"]) or "scenario"
+    msg = err["msg"].removeprefix("Value error, ")
+    more = f" (+{exc.error_count() - 1} more)" if exc.error_count() > 1 else ""
+    return f"{loc}: {msg}{more}"
+
+
+def load_scenario(path: str | Path, overrides: list[tuple[str, object]] = ()) -> Scenario:
+    """Read, override and validate a scenario file; ScenarioError on any problem."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise ScenarioError(f"{path}: cannot read ({exc.strerror})") from None
+    try:
+        raw = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" line {mark.line + 1}" if mark else ""
+        raise ScenarioError(
+            f"{path}:{where} not valid YAML ({getattr(exc, 'problem', exc)})"
+        ) from None
+    if not isinstance(raw, dict):
+        raise ScenarioError(f"{path}: a scenario must be a mapping of keys")
+    for key, value in overrides:
+        _set_dotted(raw, key, value)
+    try:
+        scn = Scenario.model_validate(raw)
+    except ValidationError as exc:
+        raise ScenarioError(f"{path}: {_one_line(exc)}") from None
+    if not all(math.isfinite(s.duration_s) for s in scn.trajectory.segments):
+        raise ScenarioError(f"{path}: trajectory.segments: durations must be finite")
+    return scn
