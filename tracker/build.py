@@ -71,14 +71,15 @@ def build(scn: Scenario) -> Built:
         )
         s0 = ac.reset(pose.x_m, pose.y_m, pose.psi_rad, v0, scn.altitude_m)
         bw, source = (k.airspeed_bw_hz, k.heading_bw_hz), "kinematic inner loops"
-        env = PAPER_ENVELOPE
+        env = _envelope(scn, PAPER_ENVELOPE)
         guard = _nan_guard
     else:
         from aircraft.jsbsim_plant import Origin
+        from aircraft.trim import TrimError
         from tracker.jsbsim_aircraft import JSBSimAircraft
 
         prof = _profile(scn)
-        env = Envelope(prof.envelope.v_min_mps, prof.envelope.v_max_mps)
+        env = _envelope(scn, Envelope(prof.envelope.v_min_mps, prof.envelope.v_max_mps))
         if prof.identified is None:
             raise ScenarioError(
                 "profile: no identified bandwidths (run uavtrack-sim identify --write-profile)"
@@ -93,14 +94,14 @@ def build(scn: Scenario) -> Built:
         )
         w = scn.wind
         ac.plant.set_wind_ned(w.north_mps, w.east_mps, w.down_mps)
-        s0 = ac.trim_and_start(pose.x_m, pose.y_m, scn.altitude_m, v0, pose.psi_rad)
+        try:
+            s0 = ac.trim_and_start(pose.x_m, pose.y_m, scn.altitude_m, v0, pose.psi_rad)
+        except TrimError as exc:
+            raise ScenarioError(f"initial: {exc}") from None
         if scn.turbulence.severity:
             ac.plant.set_turbulence(scn.turbulence.severity, scn.turbulence.wind_at_20ft_mps, seed)
         trim = ac.trim.as_dict()
         guard = JSBSimGuard(dt)
-    if scn.tracker.envelope is not None:
-        env = Envelope(scn.tracker.envelope.v_min_mps, scn.tracker.envelope.v_max_mps)
-    scn.check_envelope(env.v_min_mps, env.v_max_mps)
     gains_spec = scn.tracker.gains
     v_r_max = gen.u.v_r_range_mps[1]
     design = design_gains(
@@ -132,6 +133,14 @@ def build(scn: Scenario) -> Built:
         scn.tracker.turn_rate_feedforward,
     )
     return Built(ac, s0, gen, sensor, loop, design, bw, source, trim, guard)
+
+
+def _envelope(scn: Scenario, default: Envelope) -> Envelope:
+    """The tracker's airspeed envelope (scenario over profile), checked against the reference."""
+    e = scn.tracker.envelope
+    env = default if e is None else Envelope(e.v_min_mps, e.v_max_mps)
+    scn.check_envelope(env.v_min_mps, env.v_max_mps)
+    return env
 
 
 def _nan_guard(s: AircraftState) -> str | None:

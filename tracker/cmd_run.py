@@ -10,7 +10,7 @@ from tracker.report_text import table
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from tracker.run import prepare_out_dir, run_scenario
+    from tracker.run import run_scenario
     from tracker.scenario import ScenarioError, load_scenario, parse_overrides
 
     try:
@@ -19,8 +19,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
             overrides.append(("seed", args.seed))
         scn = load_scenario(args.scenario, overrides)
         out = Path(args.out) if args.out else Path("runs") / Path(args.scenario).stem
-        prepare_out_dir(out, args.force)
-        res = run_scenario(scn, out, progress=not args.quiet)
+        res = run_scenario(scn, out, progress=not args.quiet, force=args.force)
     except ScenarioError as exc:
         raise UserError(str(exc)) from None
     except ValueError as exc:  # e.g. an untrimmable initial condition

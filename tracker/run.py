@@ -88,23 +88,40 @@ class Progress:
             self._bar.close()
 
 
+def check_out_dir(out: Path, force: bool) -> None:
+    """An existing, non-empty output directory is never overwritten silently."""
+    if out.exists() and any(out.iterdir()) and not force:
+        raise UserError(
+            f"output directory {out} exists and is not empty (use --force to overwrite, "
+            "or --out DIR)"
+        )
+
+
 def prepare_out_dir(out: Path, force: bool) -> None:
+    check_out_dir(out, force)
     if out.exists() and any(out.iterdir()):
-        if not force:
-            raise UserError(
-                f"output directory {out} exists and is not empty (use --force "
-                "to overwrite, or --out DIR)"
-            )
         shutil.rmtree(out)
     out.mkdir(parents=True, exist_ok=True)
 
 
 def run_scenario(
-    scn: Scenario, out: Path | None, *, progress: bool = True, figure: bool = True
+    scn: Scenario,
+    out: Path | None,
+    *,
+    progress: bool = True,
+    figure: bool = True,
+    force: bool = False,
 ) -> RunResult:
-    """Fly ``scn``; with ``out`` write run.mcap, summary.json and fig5.png there."""
+    """Fly ``scn``; with ``out`` write run.mcap, summary.json and fig5.png there.
+
+    Everything that can be wrong with the input (the scenario, the output directory, an
+    untrimmable start) is found before anything is written."""
     wall0 = time.perf_counter()
+    if out is not None:
+        check_out_dir(out, force)
     b = build(scn)
+    if out is not None:
+        prepare_out_dir(out, force)
     rates = scn.rates
     rec = Recorder(rates.ticks_per_control)
     mcap = None
