@@ -1,0 +1,62 @@
+"""A plain, non-editable install carries everything needed at run time (package data)."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from conftest import ROOT
+
+
+@pytest.mark.jsbsim
+def test_wheel_installs_and_flies_without_the_source_tree(tmp_path):
+    wheels = tmp_path / "wheels"
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "wheel",
+            "--no-deps",
+            "-q",
+            "-w",
+            str(wheels),
+            str(ROOT),
+        ],
+        check=True,
+    )
+    (wheel,) = wheels.glob("uavtrack_sim-*.whl")
+    target = tmp_path / "site"
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "install",
+            "--no-deps",
+            "-q",
+            "--target",
+            str(target),
+            str(wheel),
+        ],
+        check=True,
+    )
+    code = (
+        "import aircraft, autopilot.profile as ap, tracker\n"
+        "from aircraft.jsbsim_plant import JSBSimPlant\n"
+        "from aircraft.trim import trim\n"
+        f"assert aircraft.__file__.startswith({str(target)!r}), aircraft.__file__\n"
+        "prof = ap.load_profile(ap.profile_path('aerosonde'))\n"
+        "assert prof.identified is not None\n"
+        "r = trim(JSBSimPlant('aerosonde'), 25.0, 300.0)\n"
+        "print(r.residual_max < 1e-3)\n"
+    )
+    run_dir = tmp_path / "elsewhere"
+    run_dir.mkdir()
+    env = {"PYTHONPATH": str(target), "PATH": "/usr/bin:/bin"}
+    proc = subprocess.run(
+        [sys.executable, "-c", code], cwd=run_dir, env=env, capture_output=True, text=True
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "True"
+    assert not any(Path(run_dir).iterdir())
