@@ -64,6 +64,11 @@ class McapLogger:
         self._ref_z_m = -ref_altitude_m
         self.messages = 0
         tf = FrameTransform(parent_frame_id="world", child_frame_id="ned")
+        tf.timestamp.SetInParent()
+        # Zero translation, but serialised: proto3 drops 0.0 (and Rerun's importer reads an
+        # empty Vector3 as null and fails verification); -0.0 is kept and means the same.
+        tf.translation.SetInParent()
+        tf.translation.z = -0.0
         tf.rotation.x, tf.rotation.y, tf.rotation.z, tf.rotation.w = SQRT_HALF, SQRT_HALF, 0, 0
         self._write("/tf", tf, 0)
 

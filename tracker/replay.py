@@ -1,0 +1,298 @@
+"""Replay MCAP logs into a Rerun recording (.rrd) laid out by a blueprint.
+
+It reads the log, never the simulator, so any log can be replayed, including one cut short by
+a killed run (read up to its last complete chunk). Several runs go into one recording under
+``/world/<run>`` and ``/plots/<run>`` so Monte-Carlo runs can be overlaid. Everything is sent
+as columns (``rr.send_columns``), not one log call per row.
+
+Viewer frame: ENU (x east, y north, z up), declared with ViewCoordinates; the log's NED
+(x north, y east, z down) is converted here, at the edge.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from mcap.exceptions import McapError
+from mcap.reader import NonSeekingReader
+from mcap_protobuf.decoder import DecoderFactory
+
+from tracker.errors import UserError
+from tracker.logproto import STATE_FIELDS, TRACKER_FIELDS
+
+MCAP_MAGIC = b"\x89MCAP0\r\n"
+TIMELINE = "sim_time"
+SERIES = {  # panel entity -> (view title, [(label, source, field)])
+    "x_e": ("x_e [m]", [("measured", "tracker", "x_e_m"), ("true", "tracker", "x_e_true_m")]),
+    "y_e": ("y_e [m]", [("measured", "tracker", "y_e_m"), ("true", "tracker", "y_e_true_m")]),
+    "psi_e": (
+        "psi_e [rad]",
+        [("measured", "tracker", "psi_e_rad"), ("true", "tracker", "psi_e_true_rad")],
+    ),
+    "airspeed": (
+        "airspeed [m/s]",
+        [
+            ("V", "state", "airspeed_mps"),
+            ("V_c", "tracker", "v_cmd_mps"),
+            ("V_r", "tracker", "v_r_mps"),
+        ],
+    ),
+    "heading": (
+        "heading [rad]",
+        [
+            ("psi", "state", "psi_rad"),
+            ("psi_c", "tracker", "psi_cmd_rad"),
+            ("psi_r", "tracker", "psi_r_rad"),
+        ],
+    ),
+    "altitude": (
+        "altitude [m]",
+        [("h", "state", "altitude_m"), ("h_c", "state", "altitude_cmd_m")],
+    ),
+    "bank": ("bank [rad]", [("phi", "state", "phi_rad"), ("phi_c", "state", "bank_cmd_rad")]),
+    "pitch": (
+        "pitch [rad]",
+        [("theta", "state", "theta_rad"), ("theta_c", "state", "pitch_cmd_rad")],
+    ),
+    "controls": (
+        "controls [norm]",
+        [
+            ("throttle", "state", "throttle_norm"),
+            ("elevator", "state", "elevator_norm"),
+            ("aileron", "state", "aileron_norm"),
+            ("rudder", "state", "rudder_norm"),
+        ],
+    ),
+}
+
+
+@dataclass
+class RunLog:
+    label: str
+    tracker: dict[str, np.ndarray]
+    state: dict[str, np.ndarray]
+    events: list[tuple[float, str, str]] = field(default_factory=list)  # (t_s, level, text)
+    scenario_yaml: str = ""
+    truncated: bool = False
+
+    @property
+    def counts(self) -> dict[str, int]:
+        return {
+            "/tracker": len(self.tracker["t_s"]),
+            "/aircraft/state": len(self.state["t_s"]),
+            "/events": len(self.events),
+        }
+
+
+LEVELS = {1: "DEBUG", 2: "INFO", 3: "WARN", 4: "ERROR", 5: "CRITICAL"}
+
+
+def read_log(path: Path, label: str | None = None) -> RunLog:
+    """Read a uavtrack MCAP; UserError (one line) if it is not MCAP or not a uavtrack log."""
+    path = Path(path)
+    with open(path, "rb") as f:
+        if f.read(len(MCAP_MAGIC)) != MCAP_MAGIC:
+            raise UserError(f"{path}: not an MCAP file")
+        f.seek(0)
+        rows: dict[str, list] = {"/tracker": [], "/aircraft/state": []}
+        events, meta, truncated = [], "", False
+        reader = NonSeekingReader(f, decoder_factories=[DecoderFactory()])
+        try:
+            for _schema, channel, message, msg in reader.iter_decoded_messages():
+                topic = channel.topic
+                if topic == "/tracker":
+                    rows[topic].append([getattr(msg, k) for k in TRACKER_FIELDS])
+                elif topic == "/aircraft/state":
+                    rows[topic].append([getattr(msg, k) for k in STATE_FIELDS])
+                elif topic == "/events":
+                    events.append(
+                        (message.log_time / 1e9, LEVELS.get(msg.level, "INFO"), msg.message)
+                    )
+        except (McapError, EOFError, ValueError, OSError):
+            truncated = True  # a run killed mid-flight: keep what was complete
+        f.seek(0)
+        meta = _scenario_metadata(f)
+    if not rows["/tracker"]:
+        raise UserError(f"{path}: not a uavtrack log (no /tracker messages)")
+    return RunLog(
+        label=label or path.parent.name or path.stem,
+        tracker=_cols(rows["/tracker"], TRACKER_FIELDS),
+        state=_cols(rows["/aircraft/state"], STATE_FIELDS),
+        events=events,
+        scenario_yaml=meta,
+        truncated=truncated,
+    )
+
+
+def _scenario_metadata(f) -> str:
+    try:
+        for record in NonSeekingReader(f).iter_metadata():
+            if record.name == "scenario":
+                return record.metadata.get("yaml", "")
+    except (McapError, EOFError, ValueError, OSError):
+        pass
+    return ""
+
+
+def _cols(rows: list[list[float]], names) -> dict[str, np.ndarray]:
+    a = np.array(rows, dtype=float).reshape(len(rows), len(names))
+    return {n: a[:, i] for i, n in enumerate(names)}
+
+
+def _enu(x_n: np.ndarray, y_e: np.ndarray, h: np.ndarray) -> np.ndarray:
+    return np.column_stack([y_e, x_n, h])
+
+
+def _quat_enu(phi, theta, psi) -> np.ndarray:
+    """Body attitude (x fwd, y right, z down) expressed in ENU, as (x, y, z, w) quaternions."""
+    from tracker.mcap_log import quat_from_euler
+
+    q_ned = np.array(
+        [
+            quat_from_euler(a, b, c)
+            for a, b, c in zip(np.nan_to_num(phi), np.nan_to_num(theta), psi, strict=True)
+        ]
+    )
+    # q_enu = q(NED->ENU) * q_ned, with q(NED->ENU) = (sqrt(1/2), sqrt(1/2), 0, 0)
+    s = math.sqrt(0.5)
+    x, y, z, w = q_ned.T
+    return np.column_stack([s * (w + z), s * (w - z), s * (x - y), s * (-x - y)])
+
+
+def send_run(rec, run: RunLog, altitude_fallback_m: float = 300.0) -> None:
+    import rerun as rr
+
+    t, st = run.tracker, run.state
+    base, plots = f"/world/{run.label}", f"/plots/{run.label}"
+    tt = rr.TimeColumn(TIMELINE, duration=t["t_s"])
+    h_ref = np.full(
+        t["t_s"].size, np.nanmedian(st["altitude_cmd_m"]) if st["t_s"].size else altitude_fallback_m
+    )
+    ref = _enu(t["x_r_m"], t["y_r_m"], h_ref)
+    rec.log(f"{base}/reference_path", rr.LineStrips3D([ref], colors=[[80, 80, 80]]), static=True)
+    rec.send_columns(
+        f"{base}/reference", indexes=[tt], columns=rr.Transform3D.columns(translation=ref)
+    )
+    rec.log(
+        f"{base}/reference/marker",
+        rr.Points3D([[0, 0, 0]], radii=6.0, colors=[[230, 60, 60]]),
+        static=True,
+    )
+    if st["t_s"].size:
+        ts = rr.TimeColumn(TIMELINE, duration=st["t_s"])
+        pos = _enu(st["x_m"], st["y_m"], st["altitude_m"])
+        step = max(1, st["t_s"].size // 5000)
+        rec.log(
+            f"{base}/flown_path",
+            rr.LineStrips3D([pos[::step]], colors=[[40, 120, 230]]),
+            static=True,
+        )
+        rec.send_columns(
+            f"{base}/aircraft",
+            indexes=[ts],
+            columns=rr.Transform3D.columns(
+                translation=pos, quaternion=_quat_enu(st["phi_rad"], st["theta_rad"], st["psi_rad"])
+            ),
+        )
+        # body axes as an airframe outline: nose (x), right wing (y), down (z), 3x scale
+        rec.log(
+            f"{base}/aircraft/body",
+            rr.Arrows3D(
+                vectors=[[12, 0, 0], [0, 14, 0], [0, -14, 0], [0, 0, 5]],
+                colors=[[230, 60, 60], [60, 200, 60], [60, 200, 60], [60, 60, 230]],
+            ),
+            static=True,
+        )
+    gps = _enu(t["x_meas_m"], t["y_meas_m"], h_ref)
+    rec.send_columns(
+        f"{base}/gps",
+        indexes=[tt],
+        columns=rr.Points3D.columns(positions=gps).partition([1] * len(gps)),
+    )
+    for panel, (_title, series) in SERIES.items():
+        for label, source, name in series:
+            cols = t if source == "tracker" else st
+            if not cols["t_s"].size or np.all(np.isnan(cols[name])):
+                continue
+            values = np.unwrap(cols[name]) if name == "psi_rad" else cols[name]
+            idx = rr.TimeColumn(TIMELINE, duration=cols["t_s"])
+            path = f"{plots}/{panel}/{label}"
+            rec.log(path, rr.SeriesLines(names=f"{run.label} {label}"), static=True)
+            rec.send_columns(path, indexes=[idx], columns=rr.Scalars.columns(scalars=values))
+    if run.scenario_yaml:
+        rec.log(f"/scenario/{run.label}", rr.TextDocument(run.scenario_yaml), static=True)
+    if run.events:
+        et = rr.TimeColumn(TIMELINE, duration=[e[0] for e in run.events])
+        rec.send_columns(
+            f"/events/{run.label}",
+            indexes=[et],
+            columns=rr.TextLog.columns(
+                text=[e[2] for e in run.events], level=[e[1] for e in run.events]
+            ),
+        )
+
+
+def blueprint(labels: list[str]):
+    import rerun.blueprint as rrb
+
+    plots = [
+        rrb.TimeSeriesView(
+            name=panel, origin="/plots", contents=[f"/plots/{lb}/{panel}/**" for lb in labels]
+        )
+        for panel in SERIES
+    ]
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Vertical(
+                rrb.Spatial3DView(name="flight (ENU, z up)", origin="/world"),
+                rrb.Tabs(
+                    rrb.TextLogView(name="events", origin="/events"),
+                    rrb.TextDocumentView(name="scenario", origin="/scenario"),
+                ),
+                row_shares=[3, 1],
+            ),
+            rrb.Grid(*plots),
+            column_shares=[2, 3],
+        ),
+        collapse_panels=True,
+    )
+
+
+def find_logs(targets: list[Path]) -> list[tuple[str, Path]]:
+    """(label, run.mcap) for each target: a .mcap, a run directory, or a batch directory."""
+    out = []
+    for t in targets:
+        t = Path(t)
+        if t.is_file():
+            out.append((t.parent.name if t.name == "run.mcap" else t.stem, t))
+        elif (t / "run.mcap").is_file():
+            out.append((t.name, t / "run.mcap"))
+        elif t.is_dir() and (found := sorted(t.glob("**/run.mcap"))):
+            out += [(p.parent.name, p) for p in found]
+        else:
+            raise UserError(f"{t}: no run.mcap there")
+    return out
+
+
+def replay(targets: list[Path], rrd: Path | None = None) -> tuple[Path, list[RunLog]]:
+    """Write one .rrd with every run of ``targets``; default: next to the first log."""
+    import rerun as rr
+
+    found = find_logs(targets)
+    logs = [read_log(p, label) for label, p in found]
+    rrd = Path(rrd) if rrd is not None else found[0][1].with_suffix(".rrd")
+    labels = [log.label for log in logs]
+    if len(set(labels)) != len(labels):  # e.g. two runs both called "out": keep them apart
+        for i, log in enumerate(logs):
+            log.label = f"{i:03d}_{log.label}"
+    rec = rr.RecordingStream("uavtrack", recording_id=f"replay-{rrd.stem}")
+    rec.save(rrd, default_blueprint=blueprint([log.label for log in logs]))
+    rec.log("/world", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    for log in logs:
+        send_run(rec, log)
+    rec.flush()
+    rec.disconnect()
+    return rrd, logs
