@@ -13,6 +13,7 @@ from collections.abc import Callable, Sequence
 
 from tracker.cmd_aircraft import add_modes, add_trim
 from tracker.cmd_identify import add_identify
+from tracker.cmd_replay import add_replay
 from tracker.cmd_run import add_run
 from tracker.errors import UserError
 
@@ -70,6 +71,7 @@ ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
     add_trim,
     add_modes,
     add_identify,
+    add_replay,
 ]
 
 

@@ -101,7 +101,9 @@ def read_log(path: Path, label: str | None = None) -> RunLog:
         events, meta, truncated = [], "", False
         reader = NonSeekingReader(f, decoder_factories=[DecoderFactory()])
         try:
-            for _schema, channel, message, msg in reader.iter_decoded_messages():
+            for _schema, channel, message, msg in reader.iter_decoded_messages(
+                log_time_order=False  # stream: a truncated file yields its complete chunks
+            ):
                 topic = channel.topic
                 if topic == "/tracker":
                     rows[topic].append([getattr(msg, k) for k in TRACKER_FIELDS])
