@@ -32,6 +32,7 @@ DEG = math.pi / 180.0
 WGS84_A_M = 6378137.0
 WGS84_E2 = 6.69437999014e-3
 EARTH_RATE_RADPS = 7.292115e-5
+TWO_PI = 2.0 * math.pi
 
 
 @dataclass(frozen=True, slots=True)
@@ -254,10 +255,12 @@ class JSBSimPlant:
         self._nodes = {k: pm.get_node(p.name) for k, p in PROPS.items() if pm.hasNode(p.name)}
         self._to_si = {k: PROPS[k].to_si for k in self._nodes}
         self._aileron_key = "aileron_pos" if "aileron_pos" in self._nodes else "left_aileron_pos"
-        self._state_nodes = [
-            (self._nodes.get(self._aileron_key if k == "aileron_pos" else k), self._to_si.get(k, 1))
-            for k in STATE_KEYS
+        self._state_getters = [
+            self._getter(self._aileron_key if k == "aileron_pos" else k) for k in STATE_KEYS
         ]
+        self._sim_time = self.fdm.get_sim_time
+        self._lat0_rad = origin.lat_deg * DEG
+        self._lon0_rad = origin.lon_deg * DEG
         self._radii = origin.radii_m()
         self._saved: dict[str, float] | None = None  # integrator settings while frozen
         self.seed = seed
@@ -265,6 +268,13 @@ class JSBSimPlant:
         self.set("atmo_seed", seed)
 
     # --- raw access (SI) ---------------------------------------------------------------------
+    def _getter(self, key: str):
+        """(bound getter, factor to SI); NaN for a property this aircraft lacks."""
+        node = self._nodes.get(key)
+        if node is None:
+            return (lambda: math.nan), 1.0
+        return node.get_double_value, self._to_si[key]
+
     def has(self, key: str) -> bool:
         return key in self._nodes
 
@@ -402,10 +412,7 @@ class JSBSimPlant:
         return np.array([self.get(k) for k in ("udot", "vdot", "wdot", "pdot", "qdot", "rdot")])
 
     def state(self) -> AircraftState:
-        v = [
-            node.get_double_value() * f if node is not None else math.nan
-            for node, f in self._state_nodes
-        ]
+        """The state in SI, local NED. Hot path: bound getters, positional construction."""
         (
             lat,
             lon,
@@ -427,34 +434,15 @@ class JSBSimPlant:
             ail,
             rud,
             amps,
-        ) = v
-        r_n, r_e = self._radii
-        x_m = (lat - self.origin.lat_deg * DEG) * r_n
-        y_m = (lon - self.origin.lon_deg * DEG) * r_e
+        ) = (g() * f for g, f in self._state_getters)
         return AircraftState(
-            t_s=self.fdm.get_sim_time(),
-            x_m=x_m,
-            y_m=y_m,
-            altitude_m=h,
-            airspeed_mps=vt,
-            ground_speed_mps=math.hypot(vn, ve),
-            v_north_mps=vn,
-            v_east_mps=ve,
-            v_down_mps=vd,
-            phi_rad=phi,
-            theta_rad=theta,
-            psi_rad=(psi + math.pi) % (2 * math.pi) - math.pi,
-            p_radps=p,
-            q_radps=q,
-            r_radps=r,
-            alpha_rad=alpha,
-            beta_rad=beta,
-            throttle_norm=thr,
-            elevator_norm=el,
-            aileron_norm=ail,
-            rudder_norm=rud,
-            motor_current_a=amps,
-        )
+            self._sim_time(),
+            (lat - self._lat0_rad) * self._radii[0],
+            (lon - self._lon0_rad) * self._radii[1],
+            h, vt, math.hypot(vn, ve), vn, ve, vd,
+            phi, theta, (psi + math.pi) % TWO_PI - math.pi,
+            p, q, r, alpha, beta, thr, el, ail, rud, amps,
+        )  # fmt: skip
 
     def linearize(self) -> dict:
         """JSBSim's linear model at the current point: matrices and names (JSBSim units)."""

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from autopilot.pid import PIDGains, pid_start, pid_step
 from autopilot.profile import AutopilotProfile
@@ -30,8 +31,7 @@ class Trim:
     theta_rad: float
 
 
-@dataclass(frozen=True, slots=True)
-class SurfaceCommand:
+class SurfaceCommand(NamedTuple):
     """Normalised commands to the plant, and the autopilot's own setpoints."""
 
     throttle_norm: float
@@ -44,23 +44,25 @@ class SurfaceCommand:
 
 class Autopilot:
     def __init__(self, profile: AutopilotProfile, trim: Trim, dt_s: float):
+        """``dt_s`` is the autopilot's own period (1 / profile.rate_hz)."""
         self.p = profile
         self.trim = trim
-        self.dt_s = dt_s * profile.rate_divisor
+        self.dt_s = dt_s
         self._g_v = profile.airspeed.gains()
         self._g_roll = profile.roll.gains()
         self._g_alt = profile.altitude.pid.gains()
         self._g_pitch = profile.pitch.gains()
         self._bank_lim = math.radians(profile.heading.bank_limit_deg)
         self._pitch_lim = math.radians(profile.altitude.pitch_limit_deg)
+        self._k_beta, self._k_r = profile.yaw.k_beta, profile.yaw.k_r
+        self._k_bank = profile.altitude.k_bank
+        self._washout_a = dt_s / (profile.yaw.washout_tau_s + dt_s)
         self._g_psi = PIDGains(
             kp=profile.heading.kp,
             ki=profile.heading.ki,
             out_min=-self._bank_lim,
             out_max=self._bank_lim,
         )
-        self._out: SurfaceCommand | None = None
-        self._k = 0
 
     def start(self, s: AircraftState) -> None:
         """Bumpless start at the current state (normally the trim point)."""
@@ -71,64 +73,39 @@ class Autopilot:
         self._s_alt = pid_start(s.altitude_m, t.theta_rad)
         self._s_pitch = pid_start(s.theta_rad, t.elevator)
         self._r_washed = 0.0
-        self._k = 0
-        self._out = None
 
     def step(self, cmd: AutopilotCommand, s: AircraftState) -> SurfaceCommand:
-        if self._out is not None and self._k % self.p.rate_divisor:
-            self._k += 1
-            return self._out
-        self._k += 1
+        """One autopilot period (hot path: positional calls, constants bound in __init__)."""
         dt, t = self.dt_s, self.trim
-        v = max(s.airspeed_mps, 1.0)
+        v = s.airspeed_mps if s.airspeed_mps > 1.0 else 1.0
+        sphi, cphi, ctheta = math.sin(s.phi_rad), math.cos(s.phi_rad), math.cos(s.theta_rad)
         throttle, self._s_v = pid_step(
-            self._g_v, self._s_v, cmd.airspeed_mps, s.airspeed_mps, dt, feedforward=t.throttle
+            self._g_v, self._s_v, cmd.airspeed_mps, s.airspeed_mps, dt, t.throttle
         )
         # heading -> bank, with the optional reference turn-rate feedforward
-        bank_ff = math.atan(v * cmd.turn_rate_ff_radps / G_MPS2)
+        bank_ff = math.atan(v * cmd.turn_rate_ff_radps / G_MPS2) if cmd.turn_rate_ff_radps else 0.0
         psi_err = wrap_pi(cmd.heading_rad - s.psi_rad)
-        bank_cmd, self._s_psi = pid_step(
-            self._g_psi, self._s_psi, 0.0, 0.0, dt, feedforward=bank_ff, error=psi_err
-        )
+        bank_cmd, self._s_psi = pid_step(self._g_psi, self._s_psi, 0.0, 0.0, dt, bank_ff, psi_err)
         aileron, self._s_roll = pid_step(
-            self._g_roll,
-            self._s_roll,
-            bank_cmd,
-            s.phi_rad,
-            dt,
-            feedforward=t.aileron,
-            measurement_rate=s.p_radps,
+            self._g_roll, self._s_roll, bank_cmd, s.phi_rad, dt, t.aileron, None, s.p_radps
         )
         # rudder: sideslip feedback and a washed-out yaw-rate damper about the turn's rate
-        r_turn = G_MPS2 / v * math.sin(s.phi_rad) * math.cos(s.theta_rad)
-        a = dt / (self.p.yaw.washout_tau_s + dt)
-        self._r_washed += a * ((s.r_radps - r_turn) - self._r_washed)
-        r_hp = (s.r_radps - r_turn) - self._r_washed
+        e_r = s.r_radps - G_MPS2 / v * sphi * ctheta
+        self._r_washed += self._washout_a * (e_r - self._r_washed)
         # positive rudder yaws LEFT (Cn_dr < 0): positive gains damp and coordinate
-        rudder = t.rudder - self.p.yaw.k_beta * s.beta_rad + self.p.yaw.k_r * r_hp
-        rudder = min(max(rudder, -1.0), 1.0)
+        rudder = t.rudder - self._k_beta * s.beta_rad + self._k_r * (e_r - self._r_washed)
+        rudder = -1.0 if rudder < -1.0 else 1.0 if rudder > 1.0 else rudder
         # altitude -> pitch (bank compensation) -> elevator (positive elevator = nose down)
-        cphi = max(math.cos(s.phi_rad), 0.2)
-        pitch_ff = t.theta_rad + self.p.altitude.k_bank * (1.0 / cphi - 1.0)
+        pitch_ff = t.theta_rad + self._k_bank * (1.0 / (cphi if cphi > 0.2 else 0.2) - 1.0)
         pitch_cmd, self._s_alt = pid_step(
-            self._g_alt,
-            self._s_alt,
-            cmd.altitude_m,
-            s.altitude_m,
-            dt,
-            feedforward=pitch_ff,
-            measurement_rate=-s.v_down_mps,
-        )
-        pitch_cmd = min(max(pitch_cmd, -self._pitch_lim), self._pitch_lim)
-        q_turn = G_MPS2 / v * math.sin(s.phi_rad) * math.tan(s.phi_rad) * math.cos(s.theta_rad)
+            self._g_alt, self._s_alt, cmd.altitude_m, s.altitude_m, dt, pitch_ff, None,
+            -s.v_down_mps,
+        )  # fmt: skip
+        lim = self._pitch_lim
+        pitch_cmd = -lim if pitch_cmd < -lim else lim if pitch_cmd > lim else pitch_cmd
+        q_turn = G_MPS2 / v * sphi * sphi / (cphi if cphi > 0.2 else 0.2) * ctheta
         elevator, self._s_pitch = pid_step(
-            self._g_pitch,
-            self._s_pitch,
-            s.theta_rad,
-            pitch_cmd,
-            dt,
-            feedforward=t.elevator,
-            measurement_rate=q_turn - s.q_radps,
-        )
-        self._out = SurfaceCommand(throttle, elevator, aileron, rudder, bank_cmd, pitch_cmd)
-        return self._out
+            self._g_pitch, self._s_pitch, s.theta_rad, pitch_cmd, dt, t.elevator, None,
+            q_turn - s.q_radps,
+        )  # fmt: skip
+        return SurfaceCommand(throttle, elevator, aileron, rudder, bank_cmd, pitch_cmd)

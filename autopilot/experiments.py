@@ -61,7 +61,7 @@ def _fly(
     aircraft: str, profile: AutopilotProfile, v_mps: float, h_m: float, loop: str, sig: np.ndarray
 ) -> np.ndarray:
     """Fly the trimmed aircraft with one command channel driven by ``sig`` (a deviation)."""
-    ac = JSBSimAircraft(aircraft, profile, 1.0 / SIM_HZ)
+    ac = JSBSimAircraft(aircraft, profile, 1.0 / SIM_HZ)  # one step per autopilot period
     s = ac.trim_and_start(0.0, 0.0, h_m, v_mps, 0.0)
     out = np.empty(sig.size)
     psi_prev = s.psi_rad
@@ -82,12 +82,13 @@ def _fly(
 def identify_loop(
     aircraft: str, profile: AutopilotProfile, v_mps: float, h_m: float, spec: LoopSpec
 ) -> LoopResult:
-    t = np.arange(0.0, spec.chirp_s, 1.0 / SIM_HZ)
+    fs = profile.rate_hz  # signals are sampled where the autopilot samples
+    t = np.arange(0.0, spec.chirp_s, 1.0 / fs)
     u = log_chirp(t, spec.f0_hz, spec.f1_hz, spec.amplitude)
     y = _fly(aircraft, profile, v_mps, h_m, spec.name, u)
-    frf = estimate_frf(u, y, SIM_HZ)
+    frf = estimate_frf(u, y, fs)
     model = fit_model(frf, f_min_hz=spec.f0_hz, f_max_hz=spec.f1_hz)
-    ts = np.arange(0.0, spec.step_s, 1.0 / SIM_HZ)
+    ts = np.arange(0.0, spec.step_s, 1.0 / fs)
     ys = _fly(aircraft, profile, v_mps, h_m, spec.name, np.full(ts.size, spec.step))
     y0 = {"airspeed": v_mps, "heading": 0.0, "altitude": h_m}[spec.name]
     return LoopResult(

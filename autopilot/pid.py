@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 INF = math.inf
 
@@ -34,8 +35,9 @@ class PIDGains:
             raise ValueError("PID tau_d_s and rate_max_per_s must be positive")
 
 
-@dataclass(frozen=True, slots=True)
-class PIDState:
+class PIDState(NamedTuple):
+    """Immutable; a NamedTuple because one is made per loop per step (hot path)."""
+
     integral: float
     d_filtered: float
     prev_measurement: float
@@ -59,24 +61,23 @@ def pid_step(
 ) -> tuple[float, PIDState]:
     """One step. ``error`` overrides setpoint - measurement (e.g. a wrapped heading error)."""
     e = setpoint - measurement if error is None else error
+    kd = g.kd
     if measurement_rate is not None:
-        d = -g.kd * measurement_rate
-    elif g.kd:
-        raw = -g.kd * (measurement - s.prev_measurement) / dt_s
-        a = dt_s / (g.tau_d_s + dt_s)
-        d = s.d_filtered + a * (raw - s.d_filtered)
+        d = -kd * measurement_rate
+    elif kd:
+        raw = -kd * (measurement - s.prev_measurement) / dt_s
+        d = s.d_filtered + dt_s / (g.tau_d_s + dt_s) * (raw - s.d_filtered)
     else:
         d = 0.0
-    unsat = feedforward + g.kp * e + s.integral + d
+    integral = s.integral
+    unsat = feedforward + g.kp * e + integral + d
     u = unsat
     if g.rate_max_per_s != INF:
         du = g.rate_max_per_s * dt_s
-        u = min(max(u, s.prev_output - du), s.prev_output + du)
-    u = min(max(u, g.out_min), g.out_max)
-    integral = s.integral
-    if g.ki:
-        limited = u != unsat
-        pushing_out = (u > unsat and e < 0) or (u < unsat and e > 0)
-        if not limited or not pushing_out:
-            integral += g.ki * e * dt_s
+        lo, hi = s.prev_output - du, s.prev_output + du
+        u = lo if u < lo else hi if u > hi else u
+    u = g.out_min if u < g.out_min else g.out_max if u > g.out_max else u
+    # clamping anti-windup: integrate unless limited AND the error pushes further out
+    if g.ki and (u == unsat or (u > unsat) == (e > 0)):
+        integral += g.ki * e * dt_s
     return u, PIDState(integral, d, measurement, u)

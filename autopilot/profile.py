@@ -93,7 +93,7 @@ class Identified(Frozen):
 
 class AutopilotProfile(Frozen):
     envelope: EnvelopeSpec
-    rate_divisor: int = Field(1, ge=1)  # autopilot runs every N sim ticks
+    rate_hz: float = Field(40.0, gt=0)  # the autopilot's own rate; sim_hz / rate_hz an integer
     airspeed: PIDSpec
     heading: HeadingSpec
     roll: PIDSpec

@@ -67,6 +67,31 @@ def estimate_frf(u: np.ndarray, y: np.ndarray, fs_hz: float) -> FRF:
     return FRF(f[keep], puy[keep] / puu[keep], np.sqrt(energy))
 
 
+def log_bins(
+    f: np.ndarray, h: np.ndarray, energy: np.ndarray, per_decade: int = 24
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Average H over log-spaced frequency bins, weighted by input energy.
+
+    The DFT grid is linear, so without this the top decade holds 90 % of the points and the
+    fit follows the noisiest part of the response; per bin, the energy-weighted mean of H is
+    the cross/auto spectral ratio of that band.
+    """
+    edges = np.logspace(
+        np.log10(f[0]), np.log10(f[-1]) + 1e-9, max(2, int(per_decade * np.log10(f[-1] / f[0])) + 1)
+    )
+    idx = np.digitize(f, edges) - 1
+    out_f, out_h, out_w = [], [], []
+    for i in np.unique(idx):
+        m = idx == i
+        e = energy[m]
+        if e.sum() <= 0:
+            continue
+        out_f.append(float(np.exp(np.sum(e * np.log(f[m])) / e.sum())))
+        out_h.append(complex(np.sum(e * h[m]) / e.sum()))
+        out_w.append(float(e.sum()))
+    return np.array(out_f), np.array(out_h), np.array(out_w)
+
+
 def _model(p: np.ndarray, order: int, delay: bool, f_hz: np.ndarray) -> np.ndarray:
     s = 2j * np.pi * f_hz
     gain, log_w = p[0], p[1]
@@ -89,10 +114,10 @@ def fit_model(
     sel = (frf.coherence >= min_weight) & (frf.f_hz >= f_min_hz)
     if f_max_hz is not None:
         sel &= frf.f_hz <= f_max_hz
-    f, h = frf.f_hz[sel], frf.h[sel]
+    f, h, w = log_bins(frf.f_hz[sel], frf.h[sel], frf.coherence[sel] ** 2)
     if f.size < 5:
         raise ValueError(f"too few coherent frequency points ({f.size}) to fit a model")
-    wt = frf.coherence[sel] / np.abs(h)
+    wt = np.sqrt(w / w.max()) / np.abs(h)
     g0 = float(np.abs(h[0]))
     # initial bandwidth guess: first crossing of the half-power level
     below = np.nonzero(np.abs(h) < HALF_POWER * g0)[0]

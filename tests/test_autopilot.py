@@ -53,7 +53,7 @@ def test_linearised_closed_loop_agrees_with_identification_within_20_percent(ide
 def fly(profile, cmd, seconds, v=25.0, h=300.0):
     ac = JSBSimAircraft("aerosonde", profile, 1 / 120)
     ac.trim_and_start(0.0, 0.0, h, v, 0.0)
-    states = [ac.step(cmd) for _ in range(round(seconds * 120))]
+    states = [ac.step(cmd) for _ in range(round(seconds * profile.rate_hz))]
     return ac, states
 
 
@@ -73,8 +73,9 @@ def test_turn_rate_feedforward_sets_the_coordinated_bank(profile):
     # command a heading ramp, with the feedforward: the bank settles at atan(V w / g)
     ac = JSBSimAircraft("aerosonde", profile, 1 / 120)
     ac.trim_and_start(0.0, 0.0, 300.0, 25.0, 0.0)
-    for k in range(60 * 120):
-        s = ac.step(AutopilotCommand(25.0, w * k / 120, 300.0, turn_rate_ff_radps=w))
+    hz = profile.rate_hz
+    for k in range(round(60 * hz)):
+        s = ac.step(AutopilotCommand(25.0, w * k / hz, 300.0, turn_rate_ff_radps=w))
     lag = wrap_pi(w * 60.0 - s.psi_rad)
     assert math.degrees(s.phi_rad) == pytest.approx(math.degrees(math.atan(25 * w / G)), abs=0.5)
     assert abs(lag) < 0.01  # no ramp lag: the feedforward removes it

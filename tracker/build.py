@@ -101,7 +101,7 @@ def build(scn: Scenario) -> Built:
         if scn.turbulence.severity:
             ac.plant.set_turbulence(scn.turbulence.severity, scn.turbulence.wind_at_20ft_mps, seed)
         trim = ac.trim.as_dict()
-        guard = JSBSimGuard(dt)
+        guard = JSBSimGuard(dt * ac.ticks_per_step)
     gains_spec = scn.tracker.gains
     v_r_max = gen.u.v_r_range_mps[1]
     design = design_gains(

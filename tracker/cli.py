@@ -65,6 +65,14 @@ def _add_design(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=_cmd_design)
 
 
+def _add_bench(sub: argparse._SubParsersAction) -> None:
+    from tracker import bench
+
+    p = sub.add_parser("bench", help="benchmark the closed loop against bare JSBSim")
+    bench.add_arguments(p)
+    p.set_defaults(func=bench.run)
+
+
 ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
     add_run,
     _add_design,
@@ -72,6 +80,7 @@ ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
     add_modes,
     add_identify,
     add_replay,
+    _add_bench,
 ]
 
 

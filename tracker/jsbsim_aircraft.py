@@ -6,11 +6,14 @@ from aircraft.jsbsim_plant import DEFAULT_ORIGIN, JSBSimPlant, Origin
 from aircraft.trim import TrimResult, trim
 from autopilot.autopilot import Autopilot, SurfaceCommand, Trim
 from autopilot.profile import AutopilotProfile
+from tracker.loop import integer_ratio
 from tracker.messages import AircraftState, AutopilotCommand
 
 
 class JSBSimAircraft:
-    """Steps JSBSim one sim tick per call with the autopilot closing the inner loops."""
+    """One ``step`` is one autopilot period: the autopilot samples the state, commands the
+    surfaces, and JSBSim runs ``ticks_per_step`` sim ticks with them held (zero-order hold).
+    """
 
     def __init__(
         self,
@@ -23,6 +26,9 @@ class JSBSimAircraft:
         self.plant = JSBSimPlant(aircraft, dt_s, origin, seed)
         self.profile = profile
         self.dt_s = dt_s
+        self.ticks_per_step = integer_ratio(
+            1.0 / dt_s, profile.rate_hz, "sim_hz / autopilot rate_hz"
+        )
         self.autopilot: Autopilot | None = None
         self.trim: TrimResult | None = None
         self.last: SurfaceCommand | None = None
@@ -47,7 +53,7 @@ class JSBSimAircraft:
     def step(self, cmd: AutopilotCommand) -> AircraftState:
         out = self.autopilot.step(cmd, self._state)
         self.plant.command(out.throttle_norm, out.elevator_norm, out.aileron_norm, out.rudder_norm)
-        self.plant.run()
+        self.plant.run(self.ticks_per_step)
         self.last = out
         self._state = self.plant.state()
         return self._state

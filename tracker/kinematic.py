@@ -9,9 +9,12 @@ step; the commands are held between control samples, so the discretisation is ex
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
+
+if TYPE_CHECKING:
+    import control
 
 from tracker.angles import wrap_pi
 from tracker.messages import AircraftState, AutopilotCommand
@@ -34,6 +37,8 @@ def inner_loop_tf(
     3rd-order Pade approximant (it does not change the gain, so the bandwidth stays that of
     the rational part).
     """
+    import control  # python-control costs ~2 s to import: only when a kinematic plant is built
+
     if not bandwidth_hz > 0:
         raise ValueError(f"inner-loop bandwidth must be positive, got {bandwidth_hz}")
     w = 2.0 * math.pi * bandwidth_hz
@@ -54,6 +59,8 @@ class DiscreteLoop:
     """A SISO LTI system stepped exactly at dt with its input held (ZOH)."""
 
     def __init__(self, g: control.TransferFunction, dt_s: float):
+        import control
+
         sysd = control.c2d(control.ss(g), dt_s, method="zoh")
         self.a = np.asarray(sysd.A, dtype=float)
         self.b = np.asarray(sysd.B, dtype=float).ravel()

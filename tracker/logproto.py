@@ -1,4 +1,4 @@
-"""Protobuf schemas of our own log messages, built at run time from the message dataclasses.
+"""Protobuf schemas of our own log messages, built at run time from the message types.
 
 ``uavtrack.TrackerSample`` (topic ``/tracker``) has exactly the fields of
 ``tracker.messages.TrackerSample``; ``uavtrack.AircraftState`` (``/aircraft/state``) those of
@@ -6,8 +6,6 @@
 """
 
 from __future__ import annotations
-
-from dataclasses import fields
 
 from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
 
@@ -21,8 +19,8 @@ SETPOINT_FIELDS = (
     "bank_cmd_rad",
     "pitch_cmd_rad",
 )
-TRACKER_FIELDS = tuple(f.name for f in fields(TrackerSample))
-STATE_FIELDS = tuple(f.name for f in fields(AircraftState)) + SETPOINT_FIELDS
+TRACKER_FIELDS = TrackerSample._fields
+STATE_FIELDS = AircraftState._fields + SETPOINT_FIELDS
 MESSAGES = {"TrackerSample": TRACKER_FIELDS, "AircraftState": STATE_FIELDS}
 
 

@@ -72,7 +72,8 @@ class Rates:
 
 
 class Aircraft(Protocol):
-    """commands -> state. The kinematic aircraft and JSBSim + autopilot both implement it."""
+    """commands -> state. The kinematic aircraft and JSBSim + autopilot both implement it.
+    One ``step`` advances ``ticks_per_step`` sim ticks (1 when the attribute is absent)."""
 
     dt_s: float
 
@@ -145,7 +146,8 @@ def run_loop(
     observers: Sequence[Observer] = (),
     guard: Callable[[AircraftState], str | None] | None = None,
 ) -> AircraftState:
-    """Run ticks 0..n_ticks (the state at tick n_ticks is observed, not stepped past).
+    """Run ticks 0..n_ticks (the state at tick n_ticks is observed, not stepped past), in steps
+    of the aircraft's ``ticks_per_step``; observers see the state at every step.
 
     The generator must be at tick 0; it is advanced f_s/f_c steps per control sample so every
     reference pose is aligned with a control sample (eq. 29). ``guard`` inspects every state
@@ -154,12 +156,18 @@ def run_loop(
     """
     n_c = cfg.rates.ticks_per_control
     n_g = cfg.rates.gen_steps_per_control
+    block = getattr(aircraft, "ticks_per_step", 1)  # sim ticks per aircraft step
+    if n_c % block or n_ticks % block:
+        raise ValueError(
+            f"the control period ({n_c} ticks) and the run ({n_ticks} ticks) must be whole "
+            f"numbers of aircraft steps ({block} ticks)"
+        )
     state = initial_state
     # the first heading command is taken on the branch nearest the aircraft's own heading
     psi_cmd_prev: float | None = initial_state.psi_rad
     cmd: AutopilotCommand | None = None
     ref = generator.pose()
-    for k in range(n_ticks + 1):
+    for k in range(0, n_ticks + 1, block):
         if k % n_c == 0:
             if k > 0:
                 ref = generator.advance(n_g)

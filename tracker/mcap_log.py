@@ -88,7 +88,7 @@ class McapLogger:
     # --- observer interface --------------------------------------------------------------
     def on_control(self, s: TrackerSample) -> None:
         t_ns = round(s.t_s * NS)
-        self._write("/tracker", TrackerSampleMsg(**_asdict(s)), t_ns)
+        self._write("/tracker", TrackerSampleMsg(**s._asdict()), t_ns)
         self._write(
             "/reference/pose",
             self._pose(t_ns, s.x_r_m, s.y_r_m, self._ref_z_m, 0, 0, s.psi_r_rad),
@@ -138,7 +138,3 @@ class McapLogger:
             self._closed = True
             self._w.finish()
             self._f.close()
-
-
-def _asdict(s: TrackerSample) -> dict[str, float]:
-    return {f: getattr(s, f) for f in s.__slots__}

@@ -1,4 +1,8 @@
-"""One typed message per interface (frozen dataclasses, SI units, radians).
+"""One typed message per interface (immutable, SI units, radians).
+
+Messages made on the hot path (every aircraft step or control sample: AircraftState,
+TrackerSample) are NamedTuples, which construct ~5x faster than frozen dataclasses; the
+others are frozen dataclasses.
 
 Frames: x north, y east in metres from the scenario origin; heading psi clockwise from north,
 exactly the paper's eqs. (1)-(2).
@@ -7,6 +11,7 @@ exactly the paper's eqs. (1)-(2).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 
 @dataclass(frozen=True, slots=True)
@@ -53,8 +58,7 @@ class AutopilotCommand:
     turn_rate_ff_radps: float = 0.0
 
 
-@dataclass(frozen=True, slots=True)
-class AircraftState:
+class AircraftState(NamedTuple):
     """Aircraft state in SI. Fields a plant does not model are NaN."""
 
     t_s: float
@@ -81,8 +85,7 @@ class AircraftState:
     motor_current_a: float
 
 
-@dataclass(frozen=True, slots=True)
-class TrackerSample:
+class TrackerSample(NamedTuple):
     """One control sample of the outer loop: the ``/tracker`` log message, field for field."""
 
     t_s: float

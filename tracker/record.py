@@ -3,13 +3,13 @@
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from tracker.messages import AircraftState, AutopilotCommand, TrackerSample
 
-TRACKER_FIELDS = tuple(f.name for f in fields(TrackerSample))
+TRACKER_FIELDS = TrackerSample._fields
 CONVERGED_POS_ERR_M = 10.0
 
 

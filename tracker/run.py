@@ -21,7 +21,7 @@ from tracker.loop import Diverged, run_loop
 from tracker.mcap_log import McapLogger
 from tracker.messages import TrackerSample
 from tracker.record import Recorder, compute_metrics
-from tracker.scenario import Scenario
+from tracker.scenario import Scenario, ScenarioError
 
 log = logging.getLogger("uavtrack.run")
 EXIT_OK, EXIT_FAILED, EXIT_INTERRUPTED = 0, 1, 130
@@ -120,19 +120,21 @@ def run_scenario(
     if out is not None:
         check_out_dir(out, force)
     b = build(scn)
+    rates = scn.rates
+    block = getattr(b.aircraft, "ticks_per_step", 1)
+    state_every = round(rates.sim_hz / (scn.log.state_hz or rates.sim_hz / block))
+    pose_every = round(rates.sim_hz / scn.log.pose_hz)
+    if state_every % block or pose_every % block:
+        raise ScenarioError(
+            f"log: state_hz and pose_hz must divide the aircraft's step rate "
+            f"({rates.sim_hz / block:g} Hz)"
+        )
     if out is not None:
         prepare_out_dir(out, force)
-    rates = scn.rates
     rec = Recorder(rates.ticks_per_control)
     mcap = None
     if out is not None:
-        mcap = McapLogger(
-            out / "run.mcap",
-            rates.sim_hz,
-            round(rates.sim_hz / (scn.log.state_hz or rates.sim_hz)),
-            round(rates.sim_hz / scn.log.pose_hz),
-            scn.altitude_m,
-        )
+        mcap = McapLogger(out / "run.mcap", rates.sim_hz, state_every, pose_every, scn.altitude_m)
         mcap.metadata("scenario", {"yaml": scn.to_yaml(), "seed": str(scn.seed), "name": scn.name})
         for v in b.design.violations:
             mcap.event(0.0, "warning", f"design: {v}")

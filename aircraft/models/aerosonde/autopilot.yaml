@@ -6,8 +6,8 @@
 # for a well-damped heading loop, then checked on JSBSim. `identified` is written by
 # `uavtrack-sim identify --write-profile` (a test fails when it goes stale by > 5 %).
 envelope: {v_min_mps: 20.0, v_max_mps: 35.0}
-rate_divisor: 1
-airspeed: {kp: 0.25, ki: 0.08, kd: 0.0, out_min: 0.0, out_max: 1.0, rate_max_per_s: 4.0}
+rate_hz: 40.0
+airspeed: {kp: 0.25, ki: 0.3, kd: 0.0, out_min: 0.0, out_max: 1.0, rate_max_per_s: 4.0}
 heading: {kp: 2.5, ki: 0.0, bank_limit_deg: 35.0}
 roll: {kp: 1.2, ki: 0.0, kd: 0.1, out_min: -1.0, out_max: 1.0}
 yaw: {k_beta: 4.0, k_r: 2.0, washout_tau_s: 1.0}
@@ -19,18 +19,18 @@ pitch: {kp: 3.0, ki: 0.5, kd: 0.15, out_min: -1.0, out_max: 1.0}
 identified:
   airspeed_mps: 25.0
   altitude_m: 300.0
-  airspeed_bw_hz: 0.4878
-  heading_bw_hz: 0.3528
-  altitude_bw_hz: 0.2734
+  airspeed_bw_hz: 0.6126
+  heading_bw_hz: 0.3326
+  altitude_bw_hz: 0.2642
   airspeed_model:
-    num: [154.2512484548601]
-    den: [1.0, 53.02069676172002, 153.66718593968756]
+    num: [26.832853816845585]
+    den: [1.0, 10.13879857849847, 29.478815665429522]
     delay_s: 0.0
   heading_model:
-    num: [6.390727851965457]
-    den: [1.0, 3.797515035058714, 6.001651992926212]
-    delay_s: 0.22641699873171767
+    num: [7.10143551248463]
+    den: [1.0, 4.35254244118444, 6.627287208154227]
+    delay_s: 0.21455196253444986
   altitude_model:
-    num: [5.344059658922516]
-    den: [1.0, 4.007738513209394, 5.099477423892934]
-    delay_s: 0.1387809608815334
+    num: [5.601963271220349]
+    den: [1.0, 4.338711527779035, 5.433967460004357]
+    delay_s: 0.13166655665048377

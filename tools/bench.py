@@ -1,0 +1,8 @@
+"""Benchmark against bare JSBSim (same as ``uavtrack-sim bench``)."""
+
+import sys
+
+from tracker.bench import main
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,204 @@
+"""Benchmark: the closed loop against bare JSBSim on the same airframe, in one process.
+
+(a) bare JSBSim: trim, then ``run()`` in a tight loop;  (b) the full closed loop of
+``low2010_auto`` without logging;  (c) the same with the MCAP log;  plus the kinematic
+aircraft. Interleaved (a, b, c, k, a, b, c, k, ...) and repeated; medians are printed with the
+ratios b/a and c/a, MCAP bytes per simulated second, peak RSS, the time from process start to
+the first simulated step and the end-to-end wall time of a 500 s run (both measured in fresh
+processes). Nothing here asserts a time: the figures are printed.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIO = ROOT / "scenarios" / "low2010_auto.yaml"
+
+
+def _bare(seconds: float) -> float:
+    from aircraft.jsbsim_plant import JSBSimPlant
+    from aircraft.trim import trim
+
+    plant = JSBSimPlant("aerosonde")
+    r = trim(plant, 25.0, 300.0)
+    plant.command(r.throttle, r.elevator, r.aileron, r.rudder)
+    n = round(seconds * 120)
+    run = plant.fdm.run
+    t0 = time.perf_counter()
+    for _ in range(n):
+        run()
+    return n / (time.perf_counter() - t0)
+
+
+def _loop(seconds: float, aircraft: str = "aerosonde", log_dir: Path | None = None):
+    from tracker.build import build
+    from tracker.law import low2010_law
+    from tracker.loop import run_loop
+    from tracker.mcap_log import McapLogger
+    from tracker.scenario import load_scenario
+
+    scn = load_scenario(SCENARIO, [("duration_s", seconds), ("aircraft", aircraft)])
+    b = build(scn)
+    observers = []
+    if log_dir is not None:
+        r = scn.rates
+        observers.append(
+            McapLogger(
+                log_dir / "bench.mcap",
+                r.sim_hz,
+                1,
+                round(r.sim_hz / scn.log.pose_hz),
+                scn.altitude_m,
+            )
+        )
+    t0 = time.perf_counter()
+    run_loop(
+        b.aircraft,
+        b.initial,
+        b.generator,
+        b.sensor,
+        low2010_law,
+        b.loop,
+        scn.n_ticks,
+        observers,
+        b.guard,
+    )
+    dt = time.perf_counter() - t0
+    size = 0
+    for o in observers:
+        o.close()
+        size = (log_dir / "bench.mcap").stat().st_size
+    return scn.n_ticks / dt, size / seconds
+
+
+def _first_step_s() -> float:
+    """Wall time from process start to the first simulated step (a fresh interpreter)."""
+    code = (
+        "import time, sys; t0 = float(sys.argv[1])\n"
+        "from tracker.build import build\n"
+        "from tracker.scenario import load_scenario\n"
+        f"b = build(load_scenario({str(SCENARIO)!r}))\n"
+        "from tracker.messages import AutopilotCommand as C\n"
+        "b.aircraft.step(C(25.0, 0.0, 300.0))\n"
+        "print(time.time() - t0)\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code, repr(time.time())], capture_output=True, text=True, check=True
+    )
+    return float(out.stdout.strip())
+
+
+def _end_to_end_s(duration_s: float) -> tuple[float, float]:
+    """(wall s, peak RSS MB) of ``uavtrack-sim`` flying low2010_auto in a fresh process."""
+    with tempfile.TemporaryDirectory() as tmp:
+        code = (
+            "import resource, sys\n"
+            "from tracker.cli import main\n"
+            f"rc = main(['run', {str(SCENARIO)!r}, '--out', {tmp + '/out'!r}, '--quiet',"
+            f" '--set', 'duration_s={duration_s}'])\n"
+            "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)\n"
+            "sys.exit(rc)\n"
+        )
+        t0 = time.perf_counter()
+        out = subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, check=True
+        )
+        return time.perf_counter() - t0, int(out.stdout.strip().splitlines()[-1]) / 1024
+
+
+def bench(seconds: float = 60.0, repeats: int = 5, long_run: bool = False) -> dict:
+    os.environ.setdefault("MPLCONFIGDIR", tempfile.mkdtemp())
+    a, b, c, k, bytes_per_s = [], [], [], [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        for _ in range(repeats):
+            a.append(_bare(seconds))
+            b.append(_loop(seconds)[0])
+            steps, bps = _loop(seconds, log_dir=Path(tmp))
+            c.append(steps)
+            bytes_per_s.append(bps)
+            k.append(_loop(seconds, aircraft="kinematic")[0])
+    med = statistics.median
+    res = {
+        "sim_seconds_per_repeat": seconds,
+        "repeats": repeats,
+        "bare_jsbsim_steps_per_s": med(a),
+        "loop_no_log_steps_per_s": med(b),
+        "loop_mcap_steps_per_s": med(c),
+        "kinematic_steps_per_s": med(k),
+        "ratio_b_over_a": med(b) / med(a),
+        "ratio_c_over_a": med(c) / med(a),
+        "mcap_bytes_per_sim_s": med(bytes_per_s),
+        "peak_rss_mb_this_process": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+        "start_to_first_step_s": _first_step_s(),
+    }
+    res["end_to_end_500s_wall_s"], res["end_to_end_500s_peak_rss_mb"] = _end_to_end_s(500.0)
+    if long_run:
+        res["end_to_end_5000s_wall_s"], res["end_to_end_5000s_peak_rss_mb"] = _end_to_end_s(5000)
+    return res
+
+
+def print_report(res: dict) -> None:
+    print(
+        f"closed loop vs bare JSBSim on aerosonde ({res['repeats']} interleaved repeats of "
+        f"{res['sim_seconds_per_repeat']:g} s simulated, medians)"
+    )
+    rows = [
+        ("(a) bare JSBSim run()", f"{res['bare_jsbsim_steps_per_s']:,.0f} steps/s"),
+        ("(b) closed loop, no log", f"{res['loop_no_log_steps_per_s']:,.0f} steps/s"),
+        ("(c) closed loop + MCAP", f"{res['loop_mcap_steps_per_s']:,.0f} steps/s"),
+        ("kinematic aircraft loop", f"{res['kinematic_steps_per_s']:,.0f} steps/s"),
+        ("b/a", f"{res['ratio_b_over_a']:.3f}"),
+        ("c/a", f"{res['ratio_c_over_a']:.3f}"),
+        ("MCAP bytes per simulated s", f"{res['mcap_bytes_per_sim_s']:,.0f}"),
+        ("peak RSS (this process)", f"{res['peak_rss_mb_this_process']:.0f} MB"),
+        ("process start -> first step", f"{res['start_to_first_step_s']:.2f} s"),
+        (
+            "500 s low2010_auto end to end",
+            f"{res['end_to_end_500s_wall_s']:.2f} s wall, "
+            f"{res['end_to_end_500s_peak_rss_mb']:.0f} MB peak RSS",
+        ),
+    ]
+    if "end_to_end_5000s_wall_s" in res:
+        rows.append(
+            (
+                "5000 s low2010_auto end to end",
+                f"{res['end_to_end_5000s_wall_s']:.1f} s "
+                f"wall, {res['end_to_end_5000s_peak_rss_mb']:.0f} MB peak RSS",
+            )
+        )
+    w = max(len(r[0]) for r in rows)
+    for name, value in rows:
+        print(f"  {name:<{w}}  {value}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    import argparse
+
+    p = argparse.ArgumentParser(prog="bench", description=__doc__.splitlines()[0])
+    add_arguments(p)
+    return run(p.parse_args(argv))
+
+
+def add_arguments(p) -> None:
+    p.add_argument("--seconds", type=float, default=60.0, help="simulated s per repeat")
+    p.add_argument("--repeats", type=int, default=5)
+    p.add_argument("--long", action="store_true", help="also a 5000 s run (memory growth)")
+    p.add_argument("--json", action="store_true")
+
+
+def run(args) -> int:
+    res = bench(args.seconds, args.repeats, args.long)
+    if args.json:
+        print(json.dumps(res, indent=2))
+    else:
+        print_report(res)
+    return 0
