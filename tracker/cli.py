@@ -12,6 +12,7 @@ import sys
 from collections.abc import Callable, Sequence
 
 from tracker.cmd_aircraft import add_modes, add_trim
+from tracker.cmd_batch import add_batch
 from tracker.cmd_identify import add_identify
 from tracker.cmd_replay import add_replay
 from tracker.cmd_run import add_run
@@ -80,6 +81,7 @@ ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
     add_modes,
     add_identify,
     add_replay,
+    add_batch,
     _add_bench,
 ]
 

@@ -33,6 +33,7 @@ class RunResult:
     exit_code: int
     summary: dict = field(default_factory=dict)
     out_dir: Path | None = None
+    samples: dict | None = None  # the control-rate columns, when asked for
 
 
 class SaturationWatcher:
@@ -111,6 +112,7 @@ def run_scenario(
     progress: bool = True,
     figure: bool = True,
     force: bool = False,
+    keep_samples: bool = False,
 ) -> RunResult:
     """Fly ``scn``; with ``out`` write run.mcap, summary.json and fig5.png there.
 
@@ -145,6 +147,7 @@ def run_scenario(
             f"({b.design.gains_source}); B_v = {b.bandwidths_hz[0]:g} Hz, "
             f"B_psi = {b.bandwidths_hz[1]:g} Hz ({b.bandwidth_source})",
         )
+    setup_s = time.perf_counter() - wall0  # airframe load, trim, log set-up
     bar = Progress(scn.duration_s, progress)
     observers = [rec, SaturationWatcher(mcap), bar] + ([mcap] if mcap else [])
     status, code, reason = "completed", EXIT_OK, ""
@@ -186,6 +189,7 @@ def run_scenario(
         "seed": scn.seed,
         "sim_time_s": float(cols["t_s"][-1]) if rec.samples else 0.0,
         "wall_time_s": time.perf_counter() - wall0,
+        "setup_s": setup_s,
         "metrics": metrics.as_dict() if metrics else None,
         "gains": {"k_x": b.design.kx, "k_y": b.design.ky, "source": b.design.gains_source},
         "bandwidths_hz": {
@@ -208,4 +212,4 @@ def run_scenario(
                 out / "fig5.png",
                 f"{scn.name}: k_x = {b.design.kx:.3g}, k_y = {b.design.ky:.3g}, seed {scn.seed}",
             )
-    return RunResult(status, code, summary, out)
+    return RunResult(status, code, summary, out, cols if keep_samples else None)

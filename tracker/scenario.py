@@ -16,6 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from tracker.generator import Segment
 from tracker.loop import Rates, integer_ratio
+from tracker.montecarlo import MonteCarloSpec
 
 
 class ScenarioError(ValueError):
@@ -158,6 +159,7 @@ class Scenario(Frozen):
     turbulence: TurbulenceSpec = TurbulenceSpec()
     t_settle_s: float = Field(100.0, ge=0)
     log: LogSpec = LogSpec()
+    montecarlo: MonteCarloSpec | None = None  # used by `uavtrack-sim batch` only
 
     @model_validator(mode="after")
     def _rates(self) -> Scenario:

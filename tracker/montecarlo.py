@@ -1,0 +1,224 @@
+"""Monte-Carlo dispersions: the ``montecarlo:`` section and the per-run parameters.
+
+Each run's parameters follow from (root seed, run index) alone: run i draws from
+``SeedSequence(root_seed, spawn_key=(i,))`` in a fixed order, so results do not depend on the
+number of workers, their order, or the engine. A run is the base scenario plus overrides.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+from typing import Annotated, Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from aircraft import MODELS_DIR
+
+
+class Frozen(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Fixed(Frozen):
+    dist: Literal["fixed"]
+    value: float
+
+    def draw(self, rng: np.random.Generator) -> float:
+        return self.value
+
+
+class Normal(Frozen):
+    dist: Literal["normal"]
+    mean: float = 0.0
+    std: float = Field(ge=0)
+
+    def draw(self, rng: np.random.Generator) -> float:
+        return float(self.mean + self.std * rng.standard_normal())
+
+
+class Uniform(Frozen):
+    dist: Literal["uniform"]
+    low: float
+    high: float
+
+    @model_validator(mode="after")
+    def _order(self) -> Uniform:
+        if self.high < self.low:
+            raise ValueError("uniform needs low <= high")
+        return self
+
+    def draw(self, rng: np.random.Generator) -> float:
+        return float(rng.uniform(self.low, self.high))
+
+
+class Choice(Frozen):
+    dist: Literal["choice"]
+    values: tuple[float, ...] = Field(min_length=1)
+
+    def draw(self, rng: np.random.Generator) -> float:
+        return float(self.values[int(rng.integers(len(self.values)))])
+
+
+Dist = Annotated[Fixed | Normal | Uniform | Choice, Field(discriminator="dist")]
+
+
+class InitialErrorDisp(Frozen):
+    x_e_m: Dist | None = None
+    y_e_m: Dist | None = None
+    psi_e_rad: Dist | None = None
+
+
+class WindDisp(Frozen):
+    """Steady wind of a dispersed speed, FROM a dispersed direction (deg clockwise from north)."""
+
+    speed_mps: Dist
+    from_deg: Dist = Fixed(dist="fixed", value=270.0)
+
+
+class GainSweep(Frozen):
+    """A grid of tracker gains; run i flies combination i mod (len(k_x) * len(k_y))."""
+
+    k_x: tuple[float, ...] = Field(min_length=1)
+    k_y: tuple[float, ...] = Field(min_length=1)
+
+
+class MonteCarloSpec(Frozen):
+    runs: int = Field(100, ge=1)
+    initial_error: InitialErrorDisp = InitialErrorDisp()
+    wind: WindDisp | None = None
+    turbulence_severity: Dist | None = None
+    mass_scale: Dist | None = None  # JSBSim airframes
+    inertia_scale: Dist | None = None  # JSBSim airframes
+    pid_gain_scale: Dist | None = None  # JSBSim autopilot: every kp, ki, kd
+    inner_bw_scale: Dist | None = None  # kinematic aircraft: both inner-loop bandwidths
+    gains: GainSweep | None = None
+
+
+ORDER = (
+    "x_e_m",
+    "y_e_m",
+    "psi_e_rad",
+    "wind_speed_mps",
+    "wind_from_deg",
+    "turbulence_severity",
+    "mass_scale",
+    "inertia_scale",
+    "pid_gain_scale",
+    "inner_bw_scale",
+)  # fmt: skip  (append only: the draw order fixes every run)
+
+
+def run_seed(root_seed: int, index: int) -> int:
+    """The noise seed of run ``index``: independent of workers and order."""
+    ss = np.random.SeedSequence(root_seed, spawn_key=(index, 1))
+    return int(ss.generate_state(1, dtype=np.uint32)[0])
+
+
+def draw_params(spec: MonteCarloSpec, base: dict, root_seed: int, index: int) -> dict[str, float]:
+    """The dispersed parameters of run ``index`` (only those the spec disperses)."""
+    rng = np.random.default_rng(np.random.SeedSequence(root_seed, spawn_key=(index, 0)))
+    e = spec.initial_error
+    sources = {
+        "x_e_m": e.x_e_m, "y_e_m": e.y_e_m, "psi_e_rad": e.psi_e_rad,
+        "wind_speed_mps": spec.wind.speed_mps if spec.wind else None,
+        "wind_from_deg": spec.wind.from_deg if spec.wind else None,
+        "turbulence_severity": spec.turbulence_severity, "mass_scale": spec.mass_scale,
+        "inertia_scale": spec.inertia_scale, "pid_gain_scale": spec.pid_gain_scale,
+        "inner_bw_scale": spec.inner_bw_scale,
+    }  # fmt: skip
+    out: dict[str, float] = {}
+    for name in ORDER:
+        d = sources[name]
+        value = d.draw(rng) if d is not None else None  # draw even when unused: stable order
+        if d is not None:
+            out[name] = value
+    if "turbulence_severity" in out:
+        out["turbulence_severity"] = float(min(7, max(0, round(out["turbulence_severity"]))))
+    if spec.gains is not None:
+        g = spec.gains
+        i = index % (len(g.k_x) * len(g.k_y))
+        out["k_x"], out["k_y"] = g.k_x[i // len(g.k_y)], g.k_y[i % len(g.k_y)]
+    out["seed"] = run_seed(root_seed, index)
+    return out
+
+
+def overrides_for(params: dict[str, float], base: dict, work_dir: Path) -> list[tuple[str, object]]:
+    """Scenario overrides (dotted keys) that realise ``params``; may write files in work_dir."""
+    ov: list[tuple[str, object]] = [("seed", int(params["seed"]))]
+    init = base.get("initial", {})
+    for key in ("x_e_m", "y_e_m", "psi_e_rad"):
+        if key in params:
+            if "tracking_error" not in init:
+                raise ValueError("montecarlo.initial_error needs initial.tracking_error")
+            ov.append((f"initial.tracking_error.{key}", params[key]))
+    if "wind_speed_mps" in params:
+        frm = math.radians(params.get("wind_from_deg", 270.0))
+        v = params["wind_speed_mps"]
+        # FROM frm means the air moves TOWARD frm + 180 deg
+        ov += [("wind.north_mps", -v * math.cos(frm)), ("wind.east_mps", -v * math.sin(frm))]
+    if "turbulence_severity" in params:
+        sev = int(params["turbulence_severity"])
+        ov.append(("turbulence.severity", sev))
+        if sev and not base.get("turbulence", {}).get("wind_at_20ft_mps"):
+            ov.append(("turbulence.wind_at_20ft_mps", 5.0))
+    if "k_x" in params:
+        ov.append(("tracker.gains", {"k_x": params["k_x"], "k_y": params["k_y"]}))
+    aircraft = base.get("aircraft", "aerosonde")
+    if "inner_bw_scale" in params:
+        if aircraft != "kinematic":
+            raise ValueError("montecarlo.inner_bw_scale applies to aircraft: kinematic")
+        k = base.get("kinematic", {})
+        s = params["inner_bw_scale"]
+        ov += [("kinematic.airspeed_bw_hz", k.get("airspeed_bw_hz", 0.3) * s),
+               ("kinematic.heading_bw_hz", k.get("heading_bw_hz", 0.2) * s)]  # fmt: skip
+    if "mass_scale" in params or "inertia_scale" in params:
+        xml = scaled_airframe(aircraft, params.get("mass_scale", 1.0),
+                              params.get("inertia_scale", 1.0), work_dir)  # fmt: skip
+        ov.append(("aircraft", str(xml)))
+        if not base.get("profile"):
+            ov.append(("profile", str(MODELS_DIR / aircraft / "autopilot.yaml")))
+    if "pid_gain_scale" in params:
+        ov.append(("profile", str(scaled_profile(base, aircraft, params["pid_gain_scale"],
+                                                 work_dir))))  # fmt: skip
+    return ov
+
+
+def scaled_airframe(aircraft: str, mass_scale: float, inertia_scale: float, work: Path) -> Path:
+    """A copy of our airframe with mass and inertia scaled (model name kept)."""
+    src = MODELS_DIR / aircraft / f"{aircraft}.xml"
+    if not src.is_file():
+        raise ValueError(f"mass/inertia dispersion needs one of our airframes, not {aircraft!r}")
+    text = src.read_text()
+
+    def scale(tag: str, factor: float, t: str) -> str:
+        pat = re.compile(rf"(<{tag} unit=\"[^\"]+\">)([-0-9.eE+]+)(</{tag}>)")
+        return pat.sub(lambda m: f"{m.group(1)}{float(m.group(2)) * factor:.6g}{m.group(3)}", t)
+
+    text = scale("emptywt", mass_scale, text)
+    for tag in ("ixx", "iyy", "izz", "ixz"):
+        text = scale(tag, inertia_scale, text)
+    dst = work / "models" / aircraft / f"{aircraft}.xml"
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    dst.write_text(text)
+    return dst
+
+
+def scaled_profile(base: dict, aircraft: str, factor: float, work: Path) -> Path:
+    import yaml
+
+    src = Path(base["profile"]) if base.get("profile") else MODELS_DIR / aircraft / "autopilot.yaml"
+    raw = yaml.safe_load(src.read_text())
+    for key in ("airspeed", "roll", "pitch"):
+        for g in ("kp", "ki", "kd"):
+            if g in raw[key]:
+                raw[key][g] *= factor
+    raw["heading"]["kp"] *= factor
+    for g in ("kp", "ki", "kd"):
+        raw["altitude"]["pid"][g] = raw["altitude"]["pid"].get(g, 0.0) * factor
+    dst = work / "autopilot.yaml"
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    dst.write_text(yaml.safe_dump(raw, sort_keys=False))
+    return dst
