@@ -330,9 +330,7 @@ class JSBSimPlant:
             ("ic_r", pqr_radps[2]),
         ):
             self.set(key, v)
-        if not self.fdm.run_ic():
-            raise JSBSimError("JSBSim rejected the initial condition")
-        self.set("set_running", -1)  # all engines running
+        self._run_ic()
 
     def initialise_body(
         self,
@@ -360,9 +358,12 @@ class JSBSimPlant:
             ("ic_r", pqr_radps[2]),
         ):
             self.set(key, v)
+        self._run_ic()
+
+    def _run_ic(self) -> None:
         if not self.fdm.run_ic():
             raise JSBSimError("JSBSim rejected the initial condition")
-        self.set("set_running", -1)
+        self.set("set_running", -1)  # all engines running
 
     def freeze(self, frozen: bool) -> None:
         """Freeze (or restore) JSBSim's state integrators: for the trim's residual evaluation."""

@@ -8,16 +8,13 @@ import math
 from pathlib import Path
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field
 
 from aircraft import MODELS_DIR
 from autopilot.pid import PIDGains
+from tracker.config import EnvelopeSpec, Frozen
 
 PROFILE_NAME = "autopilot.yaml"
-
-
-class Frozen(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
 
 
 class PIDSpec(Frozen):
@@ -31,17 +28,6 @@ class PIDSpec(Frozen):
 
     def gains(self) -> PIDGains:
         return PIDGains(**self.model_dump())
-
-
-class EnvelopeSpec(Frozen):
-    v_min_mps: float = Field(gt=0)
-    v_max_mps: float = Field(gt=0)
-
-    @model_validator(mode="after")
-    def _order(self) -> EnvelopeSpec:
-        if self.v_min_mps >= self.v_max_mps:
-            raise ValueError("v_min_mps must be below v_max_mps")
-        return self
 
 
 class HeadingSpec(Frozen):

@@ -41,8 +41,6 @@ def _bare(seconds: float) -> float:
 
 def _loop(seconds: float, aircraft: str = "aerosonde", log_dir: Path | None = None):
     from tracker.build import build
-    from tracker.law import low2010_law
-    from tracker.loop import run_loop
     from tracker.mcap_log import McapLogger
     from tracker.scenario import load_scenario
 
@@ -61,17 +59,7 @@ def _loop(seconds: float, aircraft: str = "aerosonde", log_dir: Path | None = No
             )
         )
     t0 = time.perf_counter()
-    run_loop(
-        b.aircraft,
-        b.initial,
-        b.generator,
-        b.sensor,
-        low2010_law,
-        b.loop,
-        scn.n_ticks,
-        observers,
-        b.guard,
-    )
+    b.fly(scn.n_ticks, observers)
     dt = time.perf_counter() - t0
     size = 0
     for o in observers:

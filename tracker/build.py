@@ -35,6 +35,23 @@ class Built:
     trim: dict | None
     guard: object
 
+    def fly(self, n_ticks: int, observers=()):
+        """Run the tracking loop of eqs. (8), (22)-(23) on these parts."""
+        from tracker.law import low2010_law
+        from tracker.loop import run_loop
+
+        return run_loop(
+            self.aircraft,
+            self.initial,
+            self.generator,
+            self.sensor,
+            low2010_law,
+            self.loop,
+            n_ticks,
+            observers,
+            self.guard,
+        )
+
 
 def _profile(scn: Scenario):
     from autopilot.profile import load_profile, profile_path

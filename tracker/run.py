@@ -16,8 +16,7 @@ from pathlib import Path
 
 from tracker.build import build
 from tracker.errors import UserError
-from tracker.law import low2010_law
-from tracker.loop import Diverged, run_loop
+from tracker.loop import Diverged
 from tracker.mcap_log import McapLogger
 from tracker.messages import TrackerSample
 from tracker.record import Recorder, compute_metrics
@@ -152,17 +151,7 @@ def run_scenario(
     observers = [rec, SaturationWatcher(mcap), bar] + ([mcap] if mcap else [])
     status, code, reason = "completed", EXIT_OK, ""
     try:
-        run_loop(
-            b.aircraft,
-            b.initial,
-            b.generator,
-            b.sensor,
-            low2010_law,
-            b.loop,
-            scn.n_ticks,
-            observers,
-            b.guard,
-        )
+        b.fly(scn.n_ticks, observers)
     except Diverged as exc:
         status, code, reason = "diverged", EXIT_FAILED, str(exc)
         if mcap:

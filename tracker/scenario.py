@@ -12,8 +12,9 @@ from pathlib import Path
 from typing import Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import Field, ValidationError, model_validator
 
+from tracker.config import EnvelopeSpec, Frozen
 from tracker.generator import Segment
 from tracker.loop import Rates, integer_ratio
 from tracker.montecarlo import MonteCarloSpec
@@ -21,10 +22,6 @@ from tracker.montecarlo import MonteCarloSpec
 
 class ScenarioError(ValueError):
     """A malformed scenario: ``str()`` is one line naming the key and the reason."""
-
-
-class Frozen(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
 
 
 class KinematicSpec(Frozen):
@@ -91,17 +88,6 @@ class TrajectorySpec(Frozen):
 class GainsSpec(Frozen):
     k_x: float = Field(gt=0)
     k_y: float = Field(gt=0)
-
-
-class EnvelopeSpec(Frozen):
-    v_min_mps: float = Field(gt=0)
-    v_max_mps: float = Field(gt=0)
-
-    @model_validator(mode="after")
-    def _order(self) -> EnvelopeSpec:
-        if self.v_min_mps >= self.v_max_mps:
-            raise ValueError("v_min_mps must be below v_max_mps")
-        return self
 
 
 class TrackerSpec(Frozen):

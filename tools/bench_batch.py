@@ -1,0 +1,67 @@
+"""Batch throughput: runs per minute with --jobs 1 and --jobs 2 on montecarlo_fig5 (500 s
+runs), and the per-run overhead (worker start, airframe load, trim) as a fraction of a run.
+
+    python tools/bench_batch.py [--runs-per-job 2]
+Prints its figures; asserts nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from tracker.batch import Job, plan, run_batch, run_one  # noqa: E402
+
+SCENARIO = ROOT / "scenarios" / "montecarlo_fig5.yaml"
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--runs-per-job", type=int, default=2)
+    args = p.parse_args()
+    rates = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for jobs in (1, 2):
+            n = args.runs_per_job * jobs
+            t0 = time.perf_counter()
+            run_batch(
+                SCENARIO, Path(tmp) / f"j{jobs}", runs=n, jobs=jobs, logs="none", progress=False
+            )
+            rates[jobs] = n / (time.perf_counter() - t0) * 60.0
+        # per-run overhead inside a worker: airframe load + trim + log set-up, and a fresh
+        # process's imports, against the whole run
+        jobs_, _, _ = plan(SCENARIO, Path(tmp) / "o", 1, None, "none", [])
+        job: Job = jobs_[0]
+        t0 = time.perf_counter()
+        import subprocess
+
+        subprocess.run(
+            [sys.executable, "-c", "import tracker.batch, tracker.run, aircraft.trim"], check=True
+        )
+        spawn_s = time.perf_counter() - t0
+        rows = [run_one(job) for _ in range(2)]
+    run_s = statistics.median(r["duration_s"] for r in rows)
+    setup_s = statistics.median(r["setup_s"] for r in rows)
+    print("batch throughput, montecarlo_fig5 (500 s simulated per run), logs none")
+    print(f"  jobs 1: {rates[1]:.2f} runs/min")
+    print(f"  jobs 2: {rates[2]:.2f} runs/min  ({rates[2] / rates[1]:.2f}x jobs 1)")
+    print(
+        f"  one run: {run_s:.2f} s wall, of which airframe load + trim + set-up {setup_s:.2f} s "
+        f"({setup_s / run_s:.1%})"
+    )
+    print(
+        f"  worker start (fresh interpreter + imports, once per worker): {spawn_s:.2f} s "
+        f"({spawn_s / run_s:.1%} of one run; amortised over the runs a worker takes)"
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
