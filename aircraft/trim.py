@@ -96,7 +96,7 @@ def trim(
     y_m: float = 0.0,
     bank_rad: float | None = None,
     turn_rate_radps: float | None = None,
-    settle_s: float = 1.5,
+    settle_s: float = 0.6,
     tol: float = RESIDUAL_TOL,
 ) -> TrimResult:
     """Trim straight-and-level, or a coordinated level turn at a bank or a turn rate.

@@ -95,7 +95,10 @@ def figures(rows: list[dict], out: Path) -> list[Path]:
             )
     ax.plot([], [], color="tab:blue", label="true position error, each run")
     ax.plot([], [], color="tab:red", ls="--", label="Prop. 2 bound ||chi0|| exp(-k t)")
-    ax.set(xlabel="t [s]", ylabel="||(x_e, y_e)|| [m]", ylim=(1e-2, None), title=f"{len(ok)} runs")
+    top = max((max(r["series"][1]) for r in ok), default=1.0)
+    ax.set(
+        xlabel="t [s]", ylabel="||(x_e, y_e)|| [m]", ylim=(1e-2, 2 * top), title=f"{len(ok)} runs"
+    )
     ax.grid(alpha=0.3, which="both")
     ax.legend()
     paths.append(out / "position_error.png")

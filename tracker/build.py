@@ -118,6 +118,11 @@ def build(scn: Scenario) -> Built:
         if scn.turbulence.severity:
             ac.plant.set_turbulence(scn.turbulence.severity, scn.turbulence.wind_at_20ft_mps, seed)
         trim = ac.trim.as_dict()
+        if scn.rates.ticks_per_control % ac.ticks_per_step:
+            raise ScenarioError(
+                f"tracker.fc_hz: {scn.tracker.fc_hz:g} Hz is not a whole number of autopilot "
+                f"periods ({prof.rate_hz:g} Hz)"
+            )
         guard = JSBSimGuard(dt * ac.ticks_per_step)
     gains_spec = scn.tracker.gains
     v_r_max = gen.u.v_r_range_mps[1]

@@ -13,6 +13,8 @@ def plot_fig5(cols: dict[str, np.ndarray], path: Path, title: str = "") -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    step = max(1, cols["t_s"].size // 5000)  # a long run: plot every step-th sample
+    cols = {k: v[::step] for k, v in cols.items()}
     t = cols["t_s"]
     fig, ax = plt.subplots(3, 2, figsize=(11, 10))
     ax = ax.ravel()

@@ -157,11 +157,12 @@ def run_loop(
     n_c = cfg.rates.ticks_per_control
     n_g = cfg.rates.gen_steps_per_control
     block = getattr(aircraft, "ticks_per_step", 1)  # sim ticks per aircraft step
-    if n_c % block or n_ticks % block:
+    if n_c % block:
         raise ValueError(
-            f"the control period ({n_c} ticks) and the run ({n_ticks} ticks) must be whole "
-            f"numbers of aircraft steps ({block} ticks)"
+            f"the control period ({n_c} ticks) must be a whole number of aircraft steps "
+            f"({block} ticks)"
         )
+    n_ticks -= n_ticks % block  # the run ends at the last whole aircraft step
     state = initial_state
     # the first heading command is taken on the branch nearest the aircraft's own heading
     psi_cmd_prev: float | None = initial_state.psi_rad

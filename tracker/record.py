@@ -10,36 +10,37 @@ import numpy as np
 from tracker.messages import AircraftState, AutopilotCommand, TrackerSample
 
 TRACKER_FIELDS = TrackerSample._fields
+COLUMNS = TRACKER_FIELDS + ("airspeed_mps", "altitude_m")
 CONVERGED_POS_ERR_M = 10.0
 
 
 class Recorder:
-    """Keeps every control sample plus the aircraft state at the control instants.
-
-    Memory is O(duration * f_c) (25 000 samples for 5000 s at 5 Hz): small.
+    """Keeps every control sample, and airspeed and altitude at the control instants, as
+    float64 columns in one preallocated array (grown by doubling if a run is longer than
+    expected): 25 floats a sample, 5 MB for a 5000 s run at 5 Hz.
     """
 
-    def __init__(self, ticks_per_control: int):
+    def __init__(self, ticks_per_control: int, expected_samples: int = 1024):
         self._n_c = ticks_per_control
-        self.samples: list[TrackerSample] = []
-        self.airspeed_mps: list[float] = []
-        self.altitude_m: list[float] = []
+        self._data = np.empty((max(1, expected_samples), len(COLUMNS)))
+        self.n = 0
+        self.last: TrackerSample | None = None
 
     def on_control(self, sample: TrackerSample) -> None:
-        self.samples.append(sample)
+        if self.n == self._data.shape[0]:
+            self._data = np.concatenate([self._data, np.empty_like(self._data)])
+        self._data[self.n, : len(TRACKER_FIELDS)] = sample
+        self.last = sample
 
     def on_tick(self, k: int, state: AircraftState, cmd: AutopilotCommand, surfaces) -> None:
-        if k % self._n_c == 0:
-            self.airspeed_mps.append(state.airspeed_mps)
-            self.altitude_m.append(state.altitude_m)
+        if k % self._n_c == 0:  # the control sample of this tick was just recorded
+            self._data[self.n, len(TRACKER_FIELDS) :] = (state.airspeed_mps, state.altitude_m)
+            self.n += 1
 
     def arrays(self) -> dict[str, np.ndarray]:
         """Column arrays keyed by the ``/tracker`` field names, plus airspeed and altitude."""
-        cols = {name: np.array([getattr(s, name) for s in self.samples]) for name in TRACKER_FIELDS}
-        n = len(self.samples)
-        cols["airspeed_mps"] = np.array(self.airspeed_mps[:n])
-        cols["altitude_m"] = np.array(self.altitude_m[:n])
-        return cols
+        d = self._data[: self.n]
+        return {name: d[:, i] for i, name in enumerate(COLUMNS)}  # views: no copy
 
 
 @dataclass(frozen=True)

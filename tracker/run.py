@@ -132,7 +132,7 @@ def run_scenario(
         )
     if out is not None:
         prepare_out_dir(out, force)
-    rec = Recorder(rates.ticks_per_control)
+    rec = Recorder(rates.ticks_per_control, round(scn.duration_s * rates.fc_hz) + 2)
     mcap = None
     if out is not None:
         mcap = McapLogger(out / "run.mcap", rates.sim_hz, state_every, pose_every, scn.altitude_m)
@@ -158,25 +158,25 @@ def run_scenario(
             mcap.event(exc.t_s, "error", str(exc))
     except KeyboardInterrupt:
         status, code, reason = "interrupted", EXIT_INTERRUPTED, "interrupted (Ctrl-C)"
-        if mcap and rec.samples:
-            mcap.event(rec.samples[-1].t_s, "error", reason)
+        if mcap and rec.last:
+            mcap.event(rec.last.t_s, "error", reason)
     except Exception as exc:  # a crash still leaves a finalised log and a summary
         status, code, reason = "error", EXIT_FAILED, f"{type(exc).__name__}: {exc}"
         log.exception("run crashed")
         if mcap:
-            mcap.event(rec.samples[-1].t_s if rec.samples else 0.0, "error", reason)
+            mcap.event(rec.last.t_s if rec.last else 0.0, "error", reason)
     finally:
         bar.close()
         if mcap:
             mcap.close()
     cols = rec.arrays()
-    metrics = compute_metrics(cols, scn.t_settle_s) if rec.samples else None
+    metrics = compute_metrics(cols, scn.t_settle_s) if rec.n else None
     summary = {
         "scenario": scn.name,
         "status": status,
         "reason": reason,
         "seed": scn.seed,
-        "sim_time_s": float(cols["t_s"][-1]) if rec.samples else 0.0,
+        "sim_time_s": float(cols["t_s"][-1]) if rec.n else 0.0,
         "wall_time_s": time.perf_counter() - wall0,
         "setup_s": setup_s,
         "metrics": metrics.as_dict() if metrics else None,
@@ -193,7 +193,7 @@ def run_scenario(
     }
     if out is not None:
         (out / "summary.json").write_text(json.dumps(summary, indent=2, default=float))
-        if figure and rec.samples:
+        if figure and rec.n:
             from tracker.figures import plot_fig5
 
             plot_fig5(
