@@ -220,3 +220,9 @@ def test_ctrl_c_finalises_the_log(tmp_path):
     assert s["status"] == "interrupted" and 0 < s["sim_time_s"] < 5000
     n = sum(1 for _ in iter_messages(out / "run.mcap", ["/tracker"]))
     assert n == s["metrics"]["n_samples"] + round(s["metrics"]["t_settle_s"] * 5) or n > 10
+
+
+def test_a_duration_that_is_not_a_whole_number_of_autopilot_periods_still_runs(tmp_path):
+    rc, out = run(tmp_path, FIG5, "--set", "duration_s=10.01")
+    assert rc == 0
+    assert summary(out)["sim_time_s"] == pytest.approx(10.0)
