@@ -440,10 +440,26 @@ class JSBSimPlant:
             self._sim_time(),
             (lat - self._lat0_rad) * self._radii[0],
             (lon - self._lon0_rad) * self._radii[1],
-            h, vt, math.hypot(vn, ve), vn, ve, vd,
-            phi, theta, (psi + math.pi) % TWO_PI - math.pi,
-            p, q, r, alpha, beta, thr, el, ail, rud, amps,
-        )  # fmt: skip
+            h,
+            vt,
+            math.hypot(vn, ve),
+            vn,
+            ve,
+            vd,
+            phi,
+            theta,
+            (psi + math.pi) % TWO_PI - math.pi,
+            p,
+            q,
+            r,
+            alpha,
+            beta,
+            thr,
+            el,
+            ail,
+            rud,
+            amps,
+        )
 
     def linearize(self) -> dict:
         """JSBSim's linear model at the current point: matrices and names (JSBSim units)."""

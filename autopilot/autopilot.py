@@ -98,14 +98,26 @@ class Autopilot:
         # altitude -> pitch (bank compensation) -> elevator (positive elevator = nose down)
         pitch_ff = t.theta_rad + self._k_bank * (1.0 / (cphi if cphi > 0.2 else 0.2) - 1.0)
         pitch_cmd, self._s_alt = pid_step(
-            self._g_alt, self._s_alt, cmd.altitude_m, s.altitude_m, dt, pitch_ff, None,
+            self._g_alt,
+            self._s_alt,
+            cmd.altitude_m,
+            s.altitude_m,
+            dt,
+            pitch_ff,
+            None,
             -s.v_down_mps,
-        )  # fmt: skip
+        )
         lim = self._pitch_lim
         pitch_cmd = -lim if pitch_cmd < -lim else lim if pitch_cmd > lim else pitch_cmd
         q_turn = G_MPS2 / v * sphi * sphi / (cphi if cphi > 0.2 else 0.2) * ctheta
         elevator, self._s_pitch = pid_step(
-            self._g_pitch, self._s_pitch, s.theta_rad, pitch_cmd, dt, t.elevator, None,
+            self._g_pitch,
+            self._s_pitch,
+            s.theta_rad,
+            pitch_cmd,
+            dt,
+            t.elevator,
+            None,
             q_turn - s.q_radps,
-        )  # fmt: skip
+        )
         return SurfaceCommand(throttle, elevator, aileron, rudder, bank_cmd, pitch_cmd)

@@ -46,8 +46,14 @@ def test_every_shipped_scenario_runs_end_to_end(tmp_path, scenario):
     m = s["metrics"]
     assert m["rms_pos_err_m"] < 15.0 and m["max_pos_err_m"] < 25.0  # bounded (Prop. 1)
     topics = {t for t, _, _ in iter_messages(out / "run.mcap")}
-    assert {"/tracker", "/aircraft/state", "/aircraft/pose", "/reference/pose", "/tf",
-            "/events"} <= topics  # fmt: skip
+    assert {
+        "/tracker",
+        "/aircraft/state",
+        "/aircraft/pose",
+        "/reference/pose",
+        "/tf",
+        "/events",
+    } <= topics
     meta = metadata(out / "run.mcap")["scenario"]
     assert "trajectory" in meta["yaml"] and meta["seed"] == str(s["seed"])
 
@@ -77,8 +83,11 @@ def test_from_the_log_measurement_noise_has_the_configured_variances(fig5_full):
     c = columns(fig5_full / "run.mcap", "/tracker", TRACKER_FIELDS)
     n = c["t_s"].size
     tol = 4 * math.sqrt(2 / n)  # 4 sigma of a variance estimate
-    for meas, true, var in (("x_meas_m", "x_m", 9.0), ("y_meas_m", "y_m", 9.0),
-                            ("psi_meas_rad", "psi_rad", 0.01)):  # fmt: skip
+    for meas, true, var in (
+        ("x_meas_m", "x_m", 9.0),
+        ("y_meas_m", "y_m", 9.0),
+        ("psi_meas_rad", "psi_rad", 0.01),
+    ):
         d = c[meas] - c[true]
         if meas == "psi_meas_rad":
             d = (d + math.pi) % (2 * math.pi) - math.pi
@@ -90,8 +99,14 @@ def test_from_the_log_commands_follow_eqs_22_23_of_the_logged_errors(fig5_full):
     c = columns(fig5_full / "run.mcap", "/tracker", TRACKER_FIELDS)
     env = Envelope(20.0, 35.0)
     for i in range(0, c["t_s"].size, 7):
-        ref = ReferencePose(c["t_s"][i], c["x_r_m"][i], c["y_r_m"][i], c["psi_r_rad"][i],
-                            c["v_r_mps"][i], c["omega_r_radps"][i])  # fmt: skip
+        ref = ReferencePose(
+            c["t_s"][i],
+            c["x_r_m"][i],
+            c["y_r_m"][i],
+            c["psi_r_rad"][i],
+            c["v_r_mps"][i],
+            c["omega_r_radps"][i],
+        )
         err = TrackingError(c["x_e_m"][i], c["y_e_m"][i], c["psi_e_rad"][i])
         out = low2010_commands(err, ref, Gains(c["k_x"][i], c["k_y"][i]), env)
         assert c["v_cmd_unsat_mps"][i] == pytest.approx(out.v_cmd_unsat_mps, abs=1e-9)
@@ -192,9 +207,16 @@ def test_existing_output_directory_is_not_overwritten_silently(tmp_path, capsys)
 
 def test_a_diverging_flight_stops_with_an_event_and_a_finalised_log(tmp_path):
     # a reference below stall speed with an envelope that allows it: the aircraft stalls
-    rc, out = run(tmp_path, FIG5, "--set", "initial.airspeed_mps=25",
-                  "--set", "trajectory.segments.0.v_r_mps=9",
-                  "--set", "tracker.envelope={v_min_mps: 8, v_max_mps: 10}")  # fmt: skip
+    rc, out = run(
+        tmp_path,
+        FIG5,
+        "--set",
+        "initial.airspeed_mps=25",
+        "--set",
+        "trajectory.segments.0.v_r_mps=9",
+        "--set",
+        "tracker.envelope={v_min_mps: 8, v_max_mps: 10}",
+    )
     assert rc == 1
     s = summary(out)
     assert s["status"] == "diverged"
@@ -207,9 +229,23 @@ def test_a_diverging_flight_stops_with_an_event_and_a_finalised_log(tmp_path):
 def test_ctrl_c_finalises_the_log(tmp_path):
     out = tmp_path / "out"
     env = dict(os.environ)
-    proc = subprocess.Popen([sys.executable, "-m", "tracker.cli", "run", str(FIG5), "--out",
-                             str(out), "--quiet", "--set", "duration_s=5000"], env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)  # fmt: skip
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "tracker.cli",
+            "run",
+            str(FIG5),
+            "--out",
+            str(out),
+            "--quiet",
+            "--set",
+            "duration_s=5000",
+        ],
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
     deadline = time.monotonic() + 60
     while not (out / "run.mcap").exists() or (out / "run.mcap").stat().st_size < 200_000:
         assert time.monotonic() < deadline and proc.poll() is None

@@ -105,7 +105,7 @@ ORDER = (
     "inertia_scale",
     "pid_gain_scale",
     "inner_bw_scale",
-)  # fmt: skip  (append only: the draw order fixes every run)
+)  # append only: the draw order fixes every run
 
 
 def run_seed(root_seed: int, index: int) -> int:
@@ -119,13 +119,17 @@ def draw_params(spec: MonteCarloSpec, base: dict, root_seed: int, index: int) ->
     rng = np.random.default_rng(np.random.SeedSequence(root_seed, spawn_key=(index, 0)))
     e = spec.initial_error
     sources = {
-        "x_e_m": e.x_e_m, "y_e_m": e.y_e_m, "psi_e_rad": e.psi_e_rad,
+        "x_e_m": e.x_e_m,
+        "y_e_m": e.y_e_m,
+        "psi_e_rad": e.psi_e_rad,
         "wind_speed_mps": spec.wind.speed_mps if spec.wind else None,
         "wind_from_deg": spec.wind.from_deg if spec.wind else None,
-        "turbulence_severity": spec.turbulence_severity, "mass_scale": spec.mass_scale,
-        "inertia_scale": spec.inertia_scale, "pid_gain_scale": spec.pid_gain_scale,
+        "turbulence_severity": spec.turbulence_severity,
+        "mass_scale": spec.mass_scale,
+        "inertia_scale": spec.inertia_scale,
+        "pid_gain_scale": spec.pid_gain_scale,
         "inner_bw_scale": spec.inner_bw_scale,
-    }  # fmt: skip
+    }
     out: dict[str, float] = {}
     for name in ORDER:
         d = sources[name]
@@ -169,17 +173,21 @@ def overrides_for(params: dict[str, float], base: dict, work_dir: Path) -> list[
             raise ValueError("montecarlo.inner_bw_scale applies to aircraft: kinematic")
         k = base.get("kinematic", {})
         s = params["inner_bw_scale"]
-        ov += [("kinematic.airspeed_bw_hz", k.get("airspeed_bw_hz", 0.3) * s),
-               ("kinematic.heading_bw_hz", k.get("heading_bw_hz", 0.2) * s)]  # fmt: skip
+        ov += [
+            ("kinematic.airspeed_bw_hz", k.get("airspeed_bw_hz", 0.3) * s),
+            ("kinematic.heading_bw_hz", k.get("heading_bw_hz", 0.2) * s),
+        ]
     if "mass_scale" in params or "inertia_scale" in params:
-        xml = scaled_airframe(aircraft, params.get("mass_scale", 1.0),
-                              params.get("inertia_scale", 1.0), work_dir)  # fmt: skip
+        xml = scaled_airframe(
+            aircraft, params.get("mass_scale", 1.0), params.get("inertia_scale", 1.0), work_dir
+        )
         ov.append(("aircraft", str(xml)))
         if not base.get("profile"):
             ov.append(("profile", str(MODELS_DIR / aircraft / "autopilot.yaml")))
     if "pid_gain_scale" in params:
-        ov.append(("profile", str(scaled_profile(base, aircraft, params["pid_gain_scale"],
-                                                 work_dir))))  # fmt: skip
+        ov.append(
+            ("profile", str(scaled_profile(base, aircraft, params["pid_gain_scale"], work_dir)))
+        )
     return ov
 
 
