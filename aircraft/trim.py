@@ -2,7 +2,9 @@
 
 Method: freeze JSBSim's state integrators, set the candidate point through the initial
 conditions, run ``settle_s`` so that only the propeller RPM and the actuators settle, read the
-six body accelerations, and solve for the unknowns with ``scipy.optimize.least_squares``:
+six body accelerations, and solve for the unknowns with ``scipy.optimize.root`` (hybrid
+Powell), falling back to a bounded ``scipy.optimize.least_squares`` that reports which limit
+binds:
   straight and level:       (alpha, beta, throttle, elevator, aileron, rudder)
   coordinated level turn:   (alpha, throttle, elevator, aileron, rudder, turn rate) at a given
                             bank with zero sideslip, or (..., bank) at a given turn rate.
@@ -17,7 +19,7 @@ import math
 from dataclasses import asdict, dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
+from scipy.optimize import least_squares, root
 
 from aircraft.jsbsim_plant import JSBSimPlant
 
@@ -150,20 +152,29 @@ def trim(
         z0[-1] = G_MPS2 * math.tan(bank_rad) / airspeed_mps
     if turn_rate_radps is not None:
         z0[-1] = math.atan(airspeed_mps * turn_rate_radps / G_MPS2)
-    # central differences: the residual is smooth and deterministic once the propeller and
-    # actuators have settled, and forward differences stall the trust region on it
-    sol = least_squares(
-        residual,
-        z0,
-        jac="3-point",
-        bounds=(lo, hi),
-        x_scale=1.0,
-        ftol=1e-12,
-        xtol=1e-12,
-        gtol=1e-12,
-        max_nfev=400,
-        diff_step=1e-5,
+    # Six equations, six unknowns: MINPACK's hybrid Powell method (Broyden updates) solves it
+    # in ~20 evaluations. When it fails or lands outside the limits, the bounded least-squares
+    # solve (central differences; forward ones stall its trust region here, ~100 evaluations)
+    # finds the best point within the limits and says which limit binds.
+    sol = root(residual, z0, method="hybr", options={"xtol": 1e-12})
+    ok = (
+        sol.success
+        and bool(np.all((sol.x >= lo) & (sol.x <= hi)))
+        and float(np.max(np.abs(sol.fun))) <= tol
     )
+    if not ok:
+        sol = least_squares(
+            residual,
+            np.clip(z0, lo, hi),
+            jac="3-point",
+            bounds=(lo, hi),
+            x_scale=1.0,
+            ftol=1e-12,
+            xtol=1e-12,
+            gtol=1e-12,
+            max_nfev=400,
+            diff_step=1e-5,
+        )
     near = 1e-3 * (hi - lo)
     at_limit = [
         f"{n} at its {'upper' if z > b - d else 'lower'} limit"

@@ -12,7 +12,7 @@ from pydantic import Field
 
 from aircraft import MODELS_DIR
 from autopilot.pid import PIDGains
-from tracker.config import EnvelopeSpec, Frozen
+from tracker.config import EnvelopeSpec, Frozen, load_yaml
 
 PROFILE_NAME = "autopilot.yaml"
 
@@ -95,12 +95,12 @@ def profile_path(aircraft: str) -> Path:
 
 def load_profile(path: Path) -> AutopilotProfile:
     with open(path) as f:
-        return AutopilotProfile.model_validate(yaml.safe_load(f))
+        return AutopilotProfile.model_validate(load_yaml(f))
 
 
 def write_identified(path: Path, identified: Identified) -> None:
     """Store identified bandwidths in a profile, keeping everything else as it was."""
-    raw = yaml.safe_load(path.read_text())
+    raw = load_yaml(path.read_text())
     raw["identified"] = identified.model_dump()
     AutopilotProfile.model_validate(raw)
     header = "".join(line for line in path.read_text().splitlines(True) if line.startswith("#"))

@@ -2,7 +2,15 @@
 
 from __future__ import annotations
 
+import yaml
 from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when present: ~20x faster
+
+
+def load_yaml(text: str):
+    """yaml.safe_load, with the C loader when PyYAML has it."""
+    return yaml.load(text, Loader=_LOADER)  # noqa: S506  (a safe loader)
 
 
 class Frozen(BaseModel):

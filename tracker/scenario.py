@@ -14,7 +14,7 @@ from typing import Literal
 import yaml
 from pydantic import Field, ValidationError, model_validator
 
-from tracker.config import EnvelopeSpec, Frozen
+from tracker.config import EnvelopeSpec, Frozen, load_yaml
 from tracker.generator import Segment
 from tracker.loop import Rates, integer_ratio
 from tracker.montecarlo import MonteCarloSpec
@@ -209,7 +209,7 @@ def parse_overrides(items: list[str]) -> list[tuple[str, object]]:
         key, sep, value = item.partition("=")
         if not sep or not key:
             raise ScenarioError(f"--set {item}: expected dotted.key=value")
-        out.append((key.strip(), yaml.safe_load(value)))
+        out.append((key.strip(), load_yaml(value)))
     return out
 
 
@@ -229,7 +229,7 @@ def load_scenario(path: str | Path, overrides: list[tuple[str, object]] = ()) ->
     except OSError as exc:
         raise ScenarioError(f"{path}: cannot read ({exc.strerror})") from None
     try:
-        raw = yaml.safe_load(text)
+        raw = load_yaml(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" line {mark.line + 1}" if mark else ""
