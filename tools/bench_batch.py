@@ -46,9 +46,10 @@ def main() -> int:
             [sys.executable, "-c", "import tracker.batch, tracker.run, aircraft.trim"], check=True
         )
         spawn_s = time.perf_counter() - t0
-        rows = [run_one(job) for _ in range(2)]
-    run_s = statistics.median(r["duration_s"] for r in rows)
-    setup_s = statistics.median(r["setup_s"] for r in rows)
+        rows = [run_one(job) for _ in range(4)]  # the first is cold (one-time imports)
+    cold_setup_s = rows[0]["setup_s"]
+    run_s = statistics.median(r["duration_s"] for r in rows[1:])
+    setup_s = statistics.median(r["setup_s"] for r in rows[1:])
     print("batch throughput, montecarlo_fig5 (500 s simulated per run), logs none")
     print(f"  jobs 1: {rates[1]:.2f} runs/min")
     print(f"  jobs 2: {rates[2]:.2f} runs/min  ({rates[2] / rates[1]:.2f}x jobs 1)")
@@ -56,6 +57,7 @@ def main() -> int:
         f"  one run: {run_s:.2f} s wall, of which airframe load + trim + set-up {setup_s:.2f} s "
         f"({setup_s / run_s:.1%})"
     )
+    print(f"  a worker's first run also imports JSBSim and the loop: set-up {cold_setup_s:.2f} s")
     print(
         f"  worker start (fresh interpreter + imports, once per worker): {spawn_s:.2f} s "
         f"({spawn_s / run_s:.1%} of one run; amortised over the runs a worker takes)"
