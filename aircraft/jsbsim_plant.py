@@ -314,11 +314,10 @@ class JSBSimPlant:
         pqr_radps: tuple[float, float, float] = (0.0, 0.0, 0.0),
     ) -> None:
         """Place the aircraft at a local pose with the given air-relative attitude; run_ic."""
-        lat, lon = self.latlon_of(x_m, y_m)
-        for key, v in (
-            ("ic_lat", lat),
-            ("ic_lon", lon),
-            ("ic_h", altitude_m),
+        self._place(
+            x_m,
+            y_m,
+            altitude_m,
             ("ic_vt", airspeed_mps),
             ("ic_psi", psi_rad),
             ("ic_phi", phi_rad),
@@ -328,9 +327,7 @@ class JSBSimPlant:
             ("ic_p", pqr_radps[0]),
             ("ic_q", pqr_radps[1]),
             ("ic_r", pqr_radps[2]),
-        ):
-            self.set(key, v)
-        self._run_ic()
+        )
 
     def initialise_body(
         self,
@@ -342,11 +339,10 @@ class JSBSimPlant:
         pqr_radps: tuple[float, float, float],
     ) -> None:
         """Place the aircraft with body-axis velocities, Euler angles and body rates; run_ic."""
-        lat, lon = self.latlon_of(x_m, y_m)
-        for key, v in (
-            ("ic_lat", lat),
-            ("ic_lon", lon),
-            ("ic_h", altitude_m),
+        self._place(
+            x_m,
+            y_m,
+            altitude_m,
             ("ic_phi", euler_rad[0]),
             ("ic_theta", euler_rad[1]),
             ("ic_psi", euler_rad[2]),
@@ -356,11 +352,13 @@ class JSBSimPlant:
             ("ic_p", pqr_radps[0]),
             ("ic_q", pqr_radps[1]),
             ("ic_r", pqr_radps[2]),
-        ):
-            self.set(key, v)
-        self._run_ic()
+        )
 
-    def _run_ic(self) -> None:
+    def _place(self, x_m: float, y_m: float, altitude_m: float, *pairs) -> None:
+        """Write the position and the (initial-condition key, SI value) pairs, then run_ic."""
+        lat, lon = self.latlon_of(x_m, y_m)
+        for key, v in (("ic_lat", lat), ("ic_lon", lon), ("ic_h", altitude_m), *pairs):
+            self.set(key, v)
         if not self.fdm.run_ic():
             raise JSBSimError("JSBSim rejected the initial condition")
         self.set("set_running", -1)  # all engines running
