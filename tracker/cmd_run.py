@@ -51,6 +51,16 @@ def _cmd_run(args: argparse.Namespace) -> int:
             ("sim / wall time", f"{s['sim_time_s']:.0f} s / {s['wall_time_s']:.2f} s"),
             ("output", f"{out}/run.mcap, summary.json, fig5.png"),
         ]
+        d = s["design"]
+        rows.insert(
+            2,
+            (
+                "design margins (26)-(28)",
+                f"k_x {d['kx_margin']:.0%} of "
+                f"{d['kx_max']:.4g}, k_y {d['ky_margin']:.0%} of {d['ky_max']:.4g}, "
+                f"f_c {d['fc_hz']:g} Hz >= {d['fc_min_hz']:.3g} Hz",
+            ),
+        )
         for v in s["design"]["violations"]:
             rows.append(("design warning", v))
         print(table(rows, f"{scn.name} (seed {scn.seed})"))

@@ -143,7 +143,9 @@ def run_scenario(
             0.0,
             "info",
             f"gains k_x = {b.design.kx:.4g} 1/s, k_y = {b.design.ky:.4g} 1/m "
-            f"({b.design.gains_source}); B_v = {b.bandwidths_hz[0]:g} Hz, "
+            f"({b.design.gains_source}; {b.design.kx_margin:.0%} of k_x_max = "
+            f"{b.design.kx_max:.4g}, {b.design.ky_margin:.0%} of k_y_max = {b.design.ky_max:.4g}, "
+            f"f_c min {b.design.fc_min_hz:.3g} Hz); B_v = {b.bandwidths_hz[0]:g} Hz, "
             f"B_psi = {b.bandwidths_hz[1]:g} Hz ({b.bandwidth_source})",
         )
     setup_s = time.perf_counter() - wall0  # airframe load, trim, log set-up
