@@ -255,7 +255,9 @@ def test_ctrl_c_finalises_the_log(tmp_path):
     s = summary(out)
     assert s["status"] == "interrupted" and 0 < s["sim_time_s"] < 5000
     n = sum(1 for _ in iter_messages(out / "run.mcap", ["/tracker"]))
-    assert n == s["metrics"]["n_samples"] + round(s["metrics"]["t_settle_s"] * 5) or n > 10
+    # every control sample up to the interruption is in the finalised log (the recorder and
+    # the logger see each sample one after the other, so they differ by at most one)
+    assert abs(n - (round(s["sim_time_s"] * 5) + 1)) <= 1 and n > 100
 
 
 def test_a_duration_that_is_not_a_whole_number_of_autopilot_periods_still_runs(tmp_path):
