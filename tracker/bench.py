@@ -22,6 +22,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENARIO = ROOT / "scenarios" / "low2010_auto.yaml"
+SLOW_AUTOPILOT_HZ = 20.0  # shows what the Python autopilot's rate costs
 
 
 def _bare(seconds: float) -> float:
@@ -39,12 +40,33 @@ def _bare(seconds: float) -> float:
     return n / (time.perf_counter() - t0)
 
 
-def _loop(seconds: float, aircraft: str = "aerosonde", log_dir: Path | None = None):
+def _profile_at(rate_hz: float, tmp: Path) -> Path:
+    """A copy of the aerosonde autopilot profile running at ``rate_hz``."""
+    import yaml
+
+    from autopilot.profile import profile_path
+
+    raw = yaml.safe_load(profile_path("aerosonde").read_text())
+    raw["rate_hz"] = rate_hz
+    path = tmp / f"autopilot_{rate_hz:g}hz.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    return path
+
+
+def _loop(
+    seconds: float,
+    aircraft: str = "aerosonde",
+    log_dir: Path | None = None,
+    profile: Path | None = None,
+):
     from tracker.build import build
     from tracker.mcap_log import McapLogger
     from tracker.scenario import load_scenario
 
-    scn = load_scenario(SCENARIO, [("duration_s", seconds), ("aircraft", aircraft)])
+    ov = [("duration_s", seconds), ("aircraft", aircraft)]
+    if profile is not None:
+        ov.append(("profile", str(profile)))
+    scn = load_scenario(SCENARIO, ov)
     b = build(scn)
     observers = []
     if log_dir is not None:
@@ -105,11 +127,13 @@ def _end_to_end_s(duration_s: float) -> tuple[float, float]:
 
 def bench(seconds: float = 60.0, repeats: int = 5, long_run: bool = False) -> dict:
     os.environ.setdefault("MPLCONFIGDIR", tempfile.mkdtemp())
-    a, b, c, k, bytes_per_s = [], [], [], [], []
+    a, b, c, k, bytes_per_s, b20 = [], [], [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
+        slow = _profile_at(SLOW_AUTOPILOT_HZ, Path(tmp))
         for _ in range(repeats):
             a.append(_bare(seconds))
             b.append(_loop(seconds)[0])
+            b20.append(_loop(seconds, profile=slow)[0])
             steps, bps = _loop(seconds, log_dir=Path(tmp))
             c.append(steps)
             bytes_per_s.append(bps)
@@ -124,6 +148,7 @@ def bench(seconds: float = 60.0, repeats: int = 5, long_run: bool = False) -> di
         "kinematic_steps_per_s": med(k),
         "ratio_b_over_a": med(b) / med(a),
         "ratio_c_over_a": med(c) / med(a),
+        "ratio_b_over_a_autopilot_20hz": med(b20) / med(a),
         "mcap_bytes_per_sim_s": med(bytes_per_s),
         "peak_rss_mb_this_process": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
         "start_to_first_step_s": _first_step_s(),
@@ -146,6 +171,10 @@ def print_report(res: dict) -> None:
         ("kinematic aircraft loop", f"{res['kinematic_steps_per_s']:,.0f} steps/s"),
         ("b/a", f"{res['ratio_b_over_a']:.3f}"),
         ("c/a", f"{res['ratio_c_over_a']:.3f}"),
+        (
+            f"b/a, autopilot at {SLOW_AUTOPILOT_HZ:g} Hz instead of 40",
+            f"{res['ratio_b_over_a_autopilot_20hz']:.3f}",
+        ),
         ("MCAP bytes per simulated s", f"{res['mcap_bytes_per_sim_s']:,.0f}"),
         ("peak RSS (this process)", f"{res['peak_rss_mb_this_process']:.0f} MB"),
         ("process start -> first step", f"{res['start_to_first_step_s']:.2f} s"),
