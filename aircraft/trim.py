@@ -181,9 +181,10 @@ def trim(
         for n, z, a, b, d in zip(names, sol.x, lo, hi, near, strict=True)
         if z < a + d or z > b - d
     ]
-    # While frozen the inertial position stands still and the Earth turns under it (~480 m
-    # of longitude in 1.5 s at 47 deg N). run_ic resets the propeller speed, so the final point
-    # cannot be placed again after settling: it is placed that far east beforehand instead.
+    # While frozen the inertial position stands still and the Earth turns under it (~190 m
+    # of longitude in the 0.6 s settle at 47 deg N). run_ic resets the propeller speed, so
+    # the final point cannot be placed again after settling: it is placed that far east
+    # beforehand instead.
     final = apply(np.clip(sol.x, lo, hi), plant.earth_rotation_east_m(n_settle * plant.dt_s))
     res = plant.body_accelerations()
     plant.freeze(False)
