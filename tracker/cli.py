@@ -19,6 +19,7 @@ from tracker.cmd_run import add_run
 from tracker.errors import UserError
 
 EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130
 
 
 def _cmd_design(args: argparse.Namespace) -> int:
@@ -112,6 +113,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except UserError as exc:
         print(f"uavtrack-sim: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
+    except KeyboardInterrupt:  # outside a flight (which finalises its own log): trim, identify
+        print("uavtrack-sim: interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
 
 
 if __name__ == "__main__":
