@@ -275,9 +275,6 @@ class JSBSimPlant:
             return (lambda: math.nan), 1.0
         return node.get_double_value, self._to_si[key]
 
-    def has(self, key: str) -> bool:
-        return key in self._nodes
-
     def get(self, key: str) -> float:
         """Value of a property in SI (NaN if this aircraft lacks it)."""
         node = self._nodes.get(key)

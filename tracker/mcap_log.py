@@ -22,13 +22,12 @@ from foxglove_schemas_protobuf.Log_pb2 import Log
 from foxglove_schemas_protobuf.PoseInFrame_pb2 import PoseInFrame
 from mcap_protobuf.writer import Writer
 
-from tracker.logproto import SETPOINT_FIELDS, STATE_FIELDS, AircraftStateMsg, TrackerSampleMsg
+from tracker.logproto import AircraftStateMsg, TrackerSampleMsg
 from tracker.messages import AircraftState, AutopilotCommand, TrackerSample
 
 NS = 1_000_000_000
 SQRT_HALF = math.sqrt(0.5)
 LEVELS = {"debug": Log.DEBUG, "info": Log.INFO, "warning": Log.WARNING, "error": Log.ERROR}
-STATE_ONLY = tuple(f for f in STATE_FIELDS if f not in SETPOINT_FIELDS)
 
 
 def quat_from_euler(phi: float, theta: float, psi: float) -> tuple[float, float, float, float]:
@@ -100,7 +99,7 @@ class McapLogger:
             return
         t_ns = round(k * NS / self._sim_hz)
         if k % self._state_every == 0:
-            vals = {f: getattr(st, f) for f in STATE_ONLY}
+            vals = st._asdict()
             vals["airspeed_cmd_mps"] = cmd.airspeed_mps
             vals["heading_cmd_rad"] = cmd.heading_rad
             vals["altitude_cmd_m"] = cmd.altitude_m
