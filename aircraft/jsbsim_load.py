@@ -3,8 +3,7 @@
 JSBSim prints nothing (``JSBSIM_DEBUG=0``, set in ``aircraft/__init__.py`` before jsbsim is
 imported) and its log records go to the ``uavtrack.jsbsim`` Python logger. It writes no file
 and opens no socket: an aircraft's own ``<output>`` and ``<input>`` directives are removed
-before it is loaded (``_without_io_directives``).
-"""
+before it is loaded (``_without_io_directives``). An unknown name gets "did you mean ...?"."""
 
 from __future__ import annotations
 
@@ -20,6 +19,7 @@ from pathlib import Path
 import jsbsim
 
 from aircraft import ENGINE_DIR, MODELS_DIR, SYSTEMS_DIR, our_airframes
+from tracker.errors import did_you_mean
 
 log = logging.getLogger("uavtrack.jsbsim")
 
@@ -80,8 +80,9 @@ def resolve_model(aircraft: str) -> tuple[str, Path | None]:
     bundled = Path(jsbsim.get_default_root_dir()) / "aircraft" / aircraft / f"{aircraft}.xml"
     if bundled.is_file():
         return aircraft, None
+    near = did_you_mean(aircraft, [*our_airframes(), *os.listdir(bundled.parents[1]), "kinematic"])
     raise JSBSimError(
-        f"unknown aircraft {aircraft!r}: not one of ours ({', '.join(our_airframes())}), "
+        f"unknown aircraft {aircraft!r}{near}: not one of ours ({', '.join(our_airframes())}), "
         "not a bundled JSBSim aircraft, not an .xml path"
     )
 

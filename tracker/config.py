@@ -9,10 +9,13 @@ largest shipped scenario is 2 kB, and a 60 MB one took minutes to load and dump)
 from __future__ import annotations
 
 import re
+import typing
 from pathlib import Path
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from tracker.errors import did_you_mean
 
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when present: ~20x faster
 _DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # and its dumper: ~30x faster
@@ -85,15 +88,41 @@ def _key(loc: tuple) -> str:
     return ".".join(keep)
 
 
-def first_error(exc: ValidationError, top: str = "scenario") -> str:
+def first_error(exc: ValidationError, top: str = "scenario", model: type | None = None) -> str:
     """A pydantic error as one line: the key and reason of the first of the deepest errors
-    (in a union, the member that got furthest), and how many more."""
+    (in a union, the member that got furthest), and how many more. With the ``model`` that
+    was validated, a key it does not know gets "did you mean ...?" (its closest sibling)."""
     errs = exc.errors()
     err = max(errs, key=lambda e: len(_key(e["loc"]).split(".")) if e["loc"] else 0)
     loc = _key(err["loc"])
     msg = err["msg"].removeprefix("Value error, ")
+    if err["type"] == "extra_forbidden" and model is not None and err["loc"]:
+        siblings = _keys_at(model, [p for p in err["loc"][:-1] if isinstance(p, str)])
+        msg += did_you_mean(str(err["loc"][-1]), siblings)
     more = f" (+{len(errs) - 1} more)" if len(errs) > 1 else ""
     return one_line(f"{loc}: {msg}{more}" if loc else f"{msg}{more}")
+
+
+def _models_in(annotation) -> list[type[BaseModel]]:
+    """The pydantic models an annotation names (through Optional, unions, tuples)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    return [m for a in typing.get_args(annotation) for m in _models_in(a)]
+
+
+def _keys_at(model: type[BaseModel], path: list[str]) -> set[str]:
+    """The keys a section at ``path`` (field names from ``model`` down) accepts: of every
+    model a union there may hold. Unknown parts (a list index, a tag) are skipped."""
+    models = [model]
+    for part in path:
+        inner = [
+            m
+            for mod in models
+            if part in mod.model_fields
+            for m in _models_in(mod.model_fields[part].annotation)
+        ]
+        models = inner or models
+    return {name for m in models for name in m.model_fields}
 
 
 class Frozen(BaseModel):

@@ -7,9 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-import tracker
-
-SRC = str(Path(tracker.__file__).resolve().parents[1])  # where our packages are imported from
+SRC = str(Path(__file__).resolve().parents[1])  # where our packages are imported from
 
 
 def spawn_module(module: str, *args: str, stdout=None) -> subprocess.Popen:

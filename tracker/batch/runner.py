@@ -26,10 +26,10 @@ from tracker.batch.lock import FolderLock
 from tracker.batch.results import INFRA, Results, failure_kind
 from tracker.errors import UserError
 from tracker.outputs import check_out_dir, make_out_dir
+from tracker.sim.dispersions import MAX_RUNS  # a plan holds every run's parameters in memory
 
 PROP2_LAWS = ("low2010", "low2010_wind")  # the laws whose error has Proposition 2's bound
 SERIES_HZ = 1.0  # decimation of the stored true position error series
-MAX_RUNS = 100_000  # a plan holds every run's parameters in memory
 MAX_JOBS_PER_CORE = 4  # each worker is a process of ~60 MB with JSBSim
 
 
@@ -48,7 +48,7 @@ LOGS = ("none", "failed", "first", "all")
 @dataclass(frozen=True)
 class Job:
     index: int
-    scenario: str
+    scenario: str | dict  # a file, or a resolved scenario (``tracker.batch`` of a Scenario)
     overrides: list  # the command's (``--set``, compare's law), before the dispersions'
     params: dict
     base: dict  # the resolved base scenario, which the dispersions' overrides start from
@@ -162,13 +162,14 @@ def plan(
             what = "seed" if seed is None else "--seed"
             raise ScenarioError(f"{what}: must be 0 to 2**53 ({MAX_SEED}), got {root}")
         raw = base.model_dump(mode="json")
+        source = scenario if isinstance(scenario, dict) else str(scenario)  # a file, or a mapping
         jobs = []
         for i in range(n):
             params = draw_params(spec, raw, root, i)
             log_dir = None if logs == "none" else str(out / "logs" / f"run_{i:05d}")
             keep = logs if logs != "first" else "all" if i == 0 else "failed"
             work = str(out / "work" / f"run_{i:05d}")
-            jobs.append(Job(i, str(scenario), list(overrides), params, raw, work, log_dir, keep))
+            jobs.append(Job(i, source, list(overrides), params, raw, work, log_dir, keep))
         _check_jobs(scenario, jobs, raw)
     except (ScenarioError, ValueError) as exc:
         raise UserError(str(exc)) from None

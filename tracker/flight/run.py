@@ -13,7 +13,6 @@ happened (so some come after later messages in the file; readers order by log ti
 
 from __future__ import annotations
 
-import contextlib
 import logging
 import os
 import time
@@ -22,19 +21,21 @@ from pathlib import Path
 
 import numpy as np
 
+from tracker.errors import ExitStatus
 from tracker.flight.events import log_analysis, log_setup, saturation_names
 from tracker.flight.outdir import check_out_dir, prepare_out_dir
+from tracker.flight.progress import Progress
 from tracker.flight.summary import RunSummary
+from tracker.log.memory import MemoryMcapLogger
 from tracker.log.writer import LogWriterError, McapLogger
-from tracker.messages import TrackerSample
 from tracker.sim.build import Built, build
-from tracker.sim.loop import Diverged, Observer
+from tracker.sim.loop import Diverged
 from tracker.sim.metrics import Analysis, BankRecorder, Recorder, analyse
 from tracker.sim.scenario import Scenario, ScenarioError
 from tracker.viz.fig5 import Fig5Process
 
 log = logging.getLogger("uavtrack.run")
-EXIT_OK, EXIT_FAILED, EXIT_INTERRUPTED = 0, 1, 130
+EXIT_OK, EXIT_FAILED, EXIT_INTERRUPTED = ExitStatus.OK, ExitStatus.FAILED, ExitStatus.INTERRUPTED
 
 
 @dataclass
@@ -49,56 +50,7 @@ class RunResult:
     # or made unwritable mid-flight): faults of the machinery, not outcomes of the flight
     unwritten: list[str] = field(default_factory=list)
     fault: str | None = None
-
-
-class Progress(Observer):
-    """A progress bar over simulated time (tqdm on stderr), updated every control sample. It
-    never ends a flight: a stderr that cannot be written (closed, a full disk, a reader gone)
-    turns the bar off and the flight goes on."""
-
-    def __init__(self, duration_s: float, enabled: bool):
-        self._bar = None
-        self._shown = 0
-        if enabled:
-            from tqdm import tqdm
-
-            self._bar = self._guard(
-                lambda: tqdm(
-                    total=round(duration_s),
-                    unit="sim s",
-                    mininterval=0.5,
-                    dynamic_ncols=True,
-                    leave=False,
-                )
-            )
-
-    def _guard(self, call):
-        """``call()``; if the stream fails, the bar is dropped (None) and stays off."""
-        try:
-            return call()
-        except (OSError, ValueError, AttributeError):  # closed, full, or no stderr at all
-            _quiet_close(self._bar)
-            self._bar = None
-            return None
-
-    def on_control(self, s: TrackerSample, state, nav=None) -> None:
-        if self._bar is not None and int(s.t_s) > self._shown:
-            step, self._shown = int(s.t_s) - self._shown, int(s.t_s)
-            self._guard(lambda: self._bar.update(step))
-
-    def close(self) -> None:
-        if self._bar is not None:
-            self._guard(self._bar.close)
-            self._bar = None
-
-
-def _quiet_close(bar) -> None:
-    """Drop a tqdm bar whose stream failed without writing to it again."""
-    if bar is None:
-        return
-    bar.disable = True  # close() of a disabled bar writes nothing
-    with contextlib.suppress(OSError, ValueError, AttributeError):
-        bar.close()
+    log_bytes: bytes | None = None  # the finalised run.mcap held in memory (``memory_log``)
 
 
 def _log_every(scn: Scenario, b: Built) -> tuple[int, int]:
@@ -256,8 +208,11 @@ def run_scenario(
     figure: bool = True,
     force: bool = False,
     keep_samples: bool = False,
+    memory_log: bool = False,
 ) -> RunResult:
-    """Fly ``scn``; with ``out`` write run.mcap, summary.json and fig5.png there.
+    """Fly ``scn``; with ``out`` write run.mcap, summary.json and fig5.png there; without
+    it and with ``memory_log``, keep the same run.mcap in memory (``RunResult.log_bytes``,
+    ``tracker.log.memory``), writing no file.
 
     Everything that can be wrong with the input (the scenario, the output directory, an
     untrimmable start) is found before anything is written."""
@@ -274,6 +229,9 @@ def run_scenario(
         f.bank = BankRecorder(rates.sim_hz, round(scn.duration_s * rates.sim_hz / block) + 2)
     if out is not None:
         f.mcap = McapLogger(out / "run.mcap", rates.sim_hz, state_every, pose_every, scn.altitude_m)
+    elif memory_log:
+        f.mcap = MemoryMcapLogger(rates.sim_hz, state_every, pose_every, scn.altitude_m)
+    if f.mcap is not None:
         log_setup(f.mcap, scn, b)
     setup_s = time.perf_counter() - wall0
     fig = Fig5Process() if out is not None and figure else None  # warms up while we fly
@@ -290,4 +248,5 @@ def run_scenario(
         if f.unwritten and f.exit_code == EXIT_OK:  # e.g. a full disk: the record is missing
             f.exit_code = EXIT_FAILED
     kept = cols if keep_samples else None
-    return RunResult(f.status, f.exit_code, summary, out, kept, f.unwritten, f.fault)
+    data = f.mcap.data if isinstance(f.mcap, MemoryMcapLogger) else None  # memory_log
+    return RunResult(f.status, f.exit_code, summary, out, kept, f.unwritten, f.fault, data)

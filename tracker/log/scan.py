@@ -49,7 +49,7 @@ class LogScan:
     """The readable records of one MCAP file; iterate ``messages()`` once, then read
     ``problems`` (what was skipped), ``channels``, ``schemas``, ``metadata``."""
 
-    path: Path
+    path: Path  # or the file's bytes (a log held in memory): the same scan
     schemas: dict[int, Schema] = field(default_factory=dict)
     channels: dict[int, Channel] = field(default_factory=dict)
     metadata: dict[str, dict[str, str]] = field(default_factory=dict)
@@ -59,8 +59,11 @@ class LogScan:
     orphans: int = 0  # messages on a channel whose record was lost: not decodable
 
     def __post_init__(self) -> None:
-        self.path = Path(self.path)
-        self._data = self.path.read_bytes()
+        if isinstance(self.path, bytes | bytearray | memoryview):
+            self._data, self.path = bytes(self.path), Path("<memory>")
+        else:
+            self.path = Path(self.path)
+            self._data = self.path.read_bytes()
         if not self._data:
             raise LogScanError(f"{self.path}: empty file, not an MCAP log")
         if self._data[: len(MAGIC)] != MAGIC:

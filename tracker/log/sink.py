@@ -22,6 +22,7 @@ system refused it.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
@@ -95,16 +96,24 @@ class _Encoders:
         raise ValueError(f"unknown frame kind {kind}")
 
 
-def sink(stream: BinaryIO, out_path: str, ready: Callable[[], None] | None = None) -> int:
-    """Copy framed records from ``stream`` into ``out_path`` until EOF; messages written.
-    ``ready`` is called once the file is open and its channels registered."""
+def _opened(out: str | BinaryIO):
+    """A file opened for writing (closed after), or the caller's stream (left open)."""
+    return open(out, "wb") if isinstance(out, str) else contextlib.nullcontext(out)  # noqa: SIM115
+
+
+def sink(
+    stream: BinaryIO, out_path: str | BinaryIO, ready: Callable[[], None] | None = None
+) -> int:
+    """Copy framed records from ``stream`` into ``out_path`` (a file name, or a binary stream
+    such as ``io.BytesIO``: a log held in memory) until EOF; messages written. ``ready`` is
+    called once the file is open and its channels registered."""
     from mcap.well_known import MessageEncoding
     from mcap.writer import CompressionType, Writer
     from mcap_protobuf.schema import register_schema
 
     n = 0
     encoders = _Encoders()
-    with open(out_path, "wb") as f:
+    with _opened(out_path) as f:
         w = Writer(f, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
         w.start(library="uavtrack-sim")
         schemas: dict[str, int] = {}

@@ -122,8 +122,7 @@ class McapLogger(Observer):
         self, path: Path, sim_hz: float, state_every: int, pose_every: int, ref_altitude_m: float
     ):
         self.path = Path(path)
-        self._proc = spawn_module("tracker.log.sink", str(self.path), stdout=subprocess.PIPE)
-        self._pipe = self._proc.stdin
+        self._start()
         self._buf = bytearray()
         self._flushing = False  # True while a flush is under way (an interrupt may cut it)
         self._i_tracker, self._i_state = TOPIC_INDEX["/tracker"], TOPIC_INDEX["/aircraft/state"]
@@ -147,6 +146,11 @@ class McapLogger(Observer):
         # and fails verification. The encoder writes every component, -0.0 included.
         world = TransformEncoder("world", "ned").encode(0, (0.0, 0.0, -0.0), WORLD_TO_NED_Q)
         self._put(frame(KIND_PROTOBUF, self._i_tf, 0, world))
+
+    def _start(self) -> None:
+        """Start the writer process (``tracker.log.memory`` keeps the log in memory instead)."""
+        self._proc = spawn_module("tracker.log.sink", str(self.path), stdout=subprocess.PIPE)
+        self._pipe = self._proc.stdin
 
     def wait_ready(self) -> None:
         """Block until the writer process is set up (it starts in the background: a run does

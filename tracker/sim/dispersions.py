@@ -14,6 +14,8 @@ from pydantic import Field, model_validator
 
 from tracker.config import Frozen
 
+MAX_RUNS = 100_000  # runs of one batch: its plan holds every run's parameters in memory
+
 
 class Fixed(Frozen):
     dist: Literal["fixed"]
@@ -106,7 +108,7 @@ class GainSweep(Frozen):
 
 
 class MonteCarloSpec(Frozen):
-    runs: int = Field(100, ge=1, le=1_000_000)  # a batch database of a million rows at most
+    runs: int = Field(100, ge=1, le=MAX_RUNS)
     initial_error: InitialErrorDisp = InitialErrorDisp()
     wind: WindDisp | None = None
     turbulence_severity: Dist | None = None

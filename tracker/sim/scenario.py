@@ -7,7 +7,9 @@ A malformed scenario raises ``ScenarioError`` with one line naming the key and t
 
 from __future__ import annotations
 
+import copy
 import re
+from collections.abc import Mapping
 from pathlib import Path
 
 import yaml
@@ -22,6 +24,7 @@ from tracker.config import (
     one_line,
     read_config_mapping,
 )
+from tracker.errors import UserError
 from tracker.rates import Rates, integer_ratio
 from tracker.reference.generator import Segment
 from tracker.sim.dispersions import MonteCarloSpec
@@ -48,7 +51,7 @@ MAX_SAMPLES = 2_000_000  # duration_s * fc_hz or fs_hz: the samples held in memo
 MAX_SEED = 2**53  # exact in JSON and in a float
 
 
-class ScenarioError(ValueError):
+class ScenarioError(UserError, ValueError):
     """A malformed scenario: ``str()`` is one line naming the key and the reason."""
 
     def __init__(self, message: str) -> None:
@@ -238,20 +241,28 @@ def parse_overrides(items: list[str]) -> list[tuple[str, object]]:
     return out
 
 
-def load_scenario(path: str | Path, overrides: list[tuple[str, object]] = ()) -> Scenario:
-    """Read, override and validate a scenario file; ScenarioError on any problem (a file of
-    at most 1 MiB of UTF-8 YAML, ``tracker.config.read_config_mapping``)."""
-    path = Path(path)
-    try:
-        raw = read_config_mapping(path, "scenario")
-    except ValueError as exc:
-        raise ScenarioError(str(exc)) from None
+def load_scenario(
+    source: str | Path | Mapping, overrides: list[tuple[str, object]] = ()
+) -> Scenario:
+    """Read (a file) or copy (a mapping), override and validate a scenario: the one way to a
+    ``Scenario``; ScenarioError, one line naming the key (the file, or "scenario" for a
+    mapping), on any problem (a file of at most 1 MiB of UTF-8 YAML,
+    ``tracker.config.read_config_mapping``). A mapping is never changed."""
+    if isinstance(source, Mapping):
+        path = "scenario"
+        raw = copy.deepcopy(dict(source))
+    else:
+        path = Path(source)
+        try:
+            raw = read_config_mapping(path, "scenario")
+        except ValueError as exc:
+            raise ScenarioError(str(exc)) from None
     for key, value in overrides:
         _set_dotted(raw, key, value)
     try:
         scn = Scenario.model_validate(raw)
     except ValidationError as exc:
-        raise ScenarioError(f"{path}: {first_error(exc)}") from None
+        raise ScenarioError(f"{path}: {first_error(exc, model=Scenario)}") from None
     except RecursionError:
         raise ScenarioError(f"{path}: nested too deeply to be a scenario") from None
     if scn.aircraft != "kinematic":  # its profile loads, here: a batch refuses it whole

@@ -1,0 +1,267 @@
+"""``tracker.fly`` and ``tracker.read_log``: one flight, and everything it recorded.
+
+A ``Flight`` is the typed summary (what summary.json holds) and every topic of its MCAP log
+as numpy columns. ``fly(scn)`` without ``out`` writes no file: the flight records the same
+run.mcap into memory (``tracker.log.memory``) and reads it back with the reader every log goes
+through (``tracker.log.runlog.read_log``, also ``uavtrack-sim replay``'s), so
+``fly(scn).topic(T)`` and ``read_log(fly(scn, out=D)).topic(T)`` are equal for every topic by
+construction, not by a second code path kept in step with the first.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field, fields
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from tracker.api.scenarios import Overrides, ScenarioSource, load_scenario
+from tracker.errors import FlightError, TrackerError, UserError, did_you_mean
+from tracker.flight.run import RunResult, run_scenario
+from tracker.flight.summary import RunSummary
+from tracker.log.runlog import RunLog
+from tracker.log.runlog import read_log as _read_mcap
+from tracker.sim.metrics import Metrics, Saturation
+from tracker.sim.scenario import ScenarioError
+
+if TYPE_CHECKING:
+    import pandas
+
+SUMMARY_FILE, LOG_FILE = "summary.json", "run.mcap"
+
+
+class MissingDependency(TrackerError, ImportError):
+    """An optional extra is not installed (``to_pandas`` needs ``uavtrack-sim[pandas]``)."""
+
+
+def pandas_module():
+    """pandas, or MissingDependency saying how to install it."""
+    try:
+        import pandas
+    except ImportError:
+        raise MissingDependency(
+            "to_pandas needs pandas, an optional extra: pip install 'uavtrack-sim[pandas]' "
+            "(or pip install pandas); .topic() and .rows give the same data without it"
+        ) from None
+    return pandas
+
+
+@dataclass(frozen=True)
+class Summary:
+    """How a flight ended and what it measured: summary.json, field for field, typed.
+
+    ``metrics`` is the typed ``tracker.sim.metrics.Metrics`` (None when no control sample was
+    taken); ``to_dict()`` is the JSON form (``Flight.metrics`` is its ``metrics`` mapping)."""
+
+    scenario: str
+    status: str  # completed | diverged | interrupted | error
+    reason: str
+    tracking: str | None  # converged | not_converged | lost (None: no control sample)
+    tracking_reason: str
+    saturations: tuple[Saturation, ...]
+    seed: int
+    sim_time_s: float
+    wall_time_s: float
+    setup_s: float  # airframe load, trim and log set-up
+    metrics: Metrics | None
+    law: dict  # {"name", "params"}
+    gains: dict  # {"k_x", "k_y", "source"}
+    bandwidths_hz: dict  # {"airspeed", "heading", "source"}
+    design: dict  # tracker.laws.design.Design.as_dict()
+    trim: dict | None
+    log: dict | None  # {"file", "messages"}; file None: the log was held in memory
+    resolved_scenario: dict = field(repr=False)
+
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any], where: str = SUMMARY_FILE) -> Summary:
+        """From summary.json's mapping; UserError (one line) if it is not one of ours."""
+        names = {f.name for f in fields(cls)}
+        try:
+            values = {k: d[k] for k in names}
+            values["saturations"] = tuple(Saturation(**s) for s in d["saturations"])
+            values["metrics"] = Metrics(**d["metrics"]) if d["metrics"] is not None else None
+        except (KeyError, TypeError) as exc:
+            raise UserError(
+                f"{where}: not a uavtrack summary ({type(exc).__name__}: {exc})"
+            ) from None
+        return cls(**values)
+
+    @classmethod
+    def of(cls, s: RunSummary) -> Summary:
+        """The summary of a flight just flown, exactly as summary.json gives it back."""
+        return cls.from_dict(json.loads(json.dumps(s.to_dict(), default=float)), "summary")
+
+    def to_dict(self) -> dict:
+        """summary.json's JSON form."""
+        d = {f.name: getattr(self, f.name) for f in fields(self)}
+        d["saturations"] = [asdict(s) for s in self.saturations]
+        d["metrics"] = self.metrics.as_dict() if self.metrics is not None else None
+        return d
+
+
+class Flight:
+    """One flight: its ``summary`` and every topic of its log.
+
+    ``topic(T)`` gives every field of topic ``T`` as numpy arrays, ``t_s`` (sim seconds)
+    first; ``to_pandas(T)`` the same as a DataFrame. The arrays are read-only views."""
+
+    def __init__(
+        self,
+        summary: Summary | None,
+        log: RunLog | None,
+        out: Path | None = None,
+        unwritten: tuple[str, ...] = (),
+        fault: str | None = None,
+    ):
+        self.summary = summary
+        self.out = out  # the run's folder (None: flown in memory)
+        self.unwritten = unwritten  # what the flight could not write, one phrase each
+        self.fault = fault  # "log writer" | "output folder": the machinery failed, not the flight
+        self._log = log
+        for cols in log.topics.values() if log else ():
+            for a in cols.values():
+                a.flags.writeable = False
+
+    def __repr__(self) -> str:
+        s = self.summary
+        where = f", out={str(self.out)!r}" if self.out else ""
+        if s is None:
+            return f"Flight(no summary{where})"
+        return f"Flight({s.scenario!r}, status={s.status!r}, tracking={s.tracking!r}{where})"
+
+    def _summary(self) -> Summary:
+        if self.summary is None:
+            raise UserError(f"{self.out}: no {SUMMARY_FILE} beside the log (a run cut short?)")
+        return self.summary
+
+    @property
+    def status(self) -> str:
+        """Completed | diverged | interrupted | error."""
+        return self._summary().status
+
+    @property
+    def tracking(self) -> str | None:
+        """Converged | not_converged | lost (None: no control sample was taken)."""
+        return self._summary().tracking
+
+    @property
+    def metrics(self) -> dict[str, Any]:
+        """The same keys and values as summary.json's ``metrics`` (empty: no sample)."""
+        m = self._summary().metrics
+        return m.as_dict() if m is not None else {}
+
+    @property
+    def topics(self) -> tuple[str, ...]:
+        """The topic names, as in run.mcap (its channels' order)."""
+        return tuple(self._log.topics) if self._log else ()
+
+    def topic(self, name: str) -> dict[str, np.ndarray]:
+        """Every field of topic ``name`` as numpy arrays, ``t_s`` first; KeyError naming the
+        topics when there is none of that name."""
+        if self._log is None or name not in self._log.topics:
+            near = did_you_mean(name, self.topics)
+            raise KeyError(f"no topic {name!r}{near}; topics: {', '.join(self.topics) or 'none'}")
+        return dict(self._log.topics[name])
+
+    def to_pandas(self, name: str) -> pandas.DataFrame:
+        """Topic ``name`` as a pandas DataFrame (pandas: the optional extra ``[pandas]``)."""
+        pd = pandas_module()
+        return pd.DataFrame(self.topic(name))
+
+    @property
+    def events(self) -> list[tuple[float, str, str]]:
+        """(t_s, level, text) of every /events message, in the order written."""
+        return list(self._log.events) if self._log else []
+
+    @property
+    def skipped(self) -> list[str]:
+        """What of a damaged log could not be read, one phrase each (empty: all of it)."""
+        return list(self._log.skipped) if self._log else []
+
+
+def fly(
+    scn: ScenarioSource,
+    *,
+    seed: int | None = None,
+    out: str | Path | None = None,
+    progress: bool = False,
+    force: bool = False,
+    figure: bool = True,
+    overrides: Overrides | None = None,
+) -> Flight:
+    """Fly ``scn`` (a ``Scenario``, a file or a mapping; ``overrides`` and ``seed`` applied
+    first). Without ``out`` nothing is written: the log is held in memory. With ``out`` the
+    same three files as ``uavtrack-sim run`` (run.mcap, summary.json, fig5.png; ``force``
+    replaces a previous run's files there). ``progress``: a bar on stderr.
+
+    Raises ``ScenarioError``/``UserError`` for bad input (nothing flown), ``FlightError``
+    (its ``flight`` holds what was recorded) when the flight diverged, crashed, was
+    interrupted or its files were not all written. A completed flight that lost its track
+    returns normally: ``flight.tracking`` says so."""
+    pairs = list(overrides.items() if isinstance(overrides, Mapping) else overrides or ())
+    if seed is not None:
+        pairs.append(("seed", seed))
+    scenario = load_scenario(scn, pairs)
+    where = Path(out) if out is not None else None
+    if where is not None and not str(out).strip():
+        raise UserError("out: an empty path (give a folder, or None to fly in memory)")
+    try:
+        res = run_scenario(
+            scenario,
+            where,
+            progress=progress,
+            figure=figure,
+            force=force,
+            memory_log=where is None,
+        )
+    except ScenarioError:
+        raise
+    except ValueError as exc:  # e.g. an untrimmable initial condition
+        raise UserError(str(exc)) from None
+    flight = _flight_of(res)
+    if res.status != "completed" or res.unwritten:
+        lost = f"; not written: {', '.join(res.unwritten)}" if res.unwritten else ""
+        why = res.summary.reason or f"the flight {res.status}"
+        raise FlightError(
+            f"{why}{lost}", flight, res.status if res.status != "completed" else "error"
+        )
+    return flight
+
+
+def _flight_of(res: RunResult) -> Flight:
+    """The Flight of a run's result: its summary as summary.json gives it back, its log read
+    by the one reader (from the file, or from the bytes held in memory)."""
+    source = res.log_bytes if res.out_dir is None else res.out_dir / LOG_FILE
+    log = None
+    if source is not None:
+        try:
+            log = _read_mcap(source)
+        except UserError:  # nothing readable (the writer died at once): the summary still is
+            log = None
+    summary = Summary.of(res.summary)
+    if res.out_dir is None and summary.log is not None:  # no file: the log was held in memory
+        summary.log["file"] = None
+    return Flight(summary, log, res.out_dir, tuple(res.unwritten), res.fault)
+
+
+def read_log(path: str | Path) -> Flight:
+    """The Flight recorded in ``path`` (a run folder, or its run.mcap): every topic of
+    run.mcap and summary.json beside it (``Flight.summary`` is None without one). A damaged
+    log gives what can be read (``Flight.skipped``); UserError if it is not a uavtrack log."""
+    path = Path(path)
+    mcap = path / LOG_FILE if path.is_dir() else path
+    if not mcap.exists():
+        raise UserError(f"{path}: no {LOG_FILE} there (a folder of `uavtrack-sim run`?)")
+    log = _read_mcap(mcap)
+    summary = None
+    sj = mcap.parent / SUMMARY_FILE
+    if sj.is_file():
+        try:
+            d = json.loads(sj.read_text())
+        except (OSError, ValueError) as exc:
+            raise UserError(f"{sj}: not readable JSON ({exc})") from None
+        summary = Summary.from_dict(d, str(sj))
+    return Flight(summary, log, mcap.parent)
