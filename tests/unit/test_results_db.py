@@ -1,7 +1,6 @@
-"""results.sqlite across versions and the two kinds of failure (issue 14, class 6; review L4):
-a file from before ``wall_s`` and ``failure`` reads read-only unchanged and migrates when a
-batch opens it, its old "worker process died" rows becoming infrastructure failures that a
-resume flies again; which reasons are the flight's and which the infrastructure's."""
+"""results.sqlite and the two kinds of failure: a file in another format than this version's
+is refused in one line, never migrated (nothing older was released); which reasons are the
+flight's and which the infrastructure's, and a resume flies only the latter again."""
 
 from __future__ import annotations
 
@@ -11,6 +10,7 @@ import sqlite3
 import pytest
 
 from tracker.batch.results import FLIGHT, INFRA, Results, failure_kind
+from tracker.errors import UserError
 
 OLD = """
 CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT);
@@ -43,19 +43,22 @@ def old_db(tmp_path):
     return path
 
 
-def test_an_old_file_reads_read_only_without_a_change(old_db):
+def test_a_file_of_another_format_is_refused_read_only_and_unchanged(old_db):
     before = (old_db.read_bytes(), old_db.stat().st_mtime_ns)
-    rows = Results.open_read_only(old_db).rows()
-    assert [r["wall_s"] for r in rows] == [2.5] * 4 and "duration_s" not in rows[0]
-    assert [r["failure"] for r in rows] == [None, INFRA, FLIGHT, INFRA]
+    with pytest.raises(UserError, match=r"not a batch database \(runs has no wall_s, failure\)"):
+        Results.open_read_only(old_db)
+    with pytest.raises(UserError, match="not a batch database"):
+        Results(old_db)  # a batch opening it for writing: refused, not altered
     assert (old_db.read_bytes(), old_db.stat().st_mtime_ns) == before
 
 
-def test_a_batch_migrates_an_old_file_and_its_resume_retries_the_infrastructure_rows(old_db):
-    db = Results(old_db)
-    cols = [r[1] for r in db.db.execute("PRAGMA table_info(runs)")]
-    assert "wall_s" in cols and "duration_s" not in cols and "failure" in cols
-    assert db.done() == {0, 2}  # the diverged run is final, the two dead workers are not
+def test_a_resume_flies_again_only_the_infrastructure_failures(tmp_path):
+    db = Results(tmp_path / "results.sqlite")
+    db.add({"idx": 0, "status": "completed", "params": {}, "wall_s": 1.0})
+    db.add({"idx": 1, "status": "failed", "reason": "worker died", "failure": INFRA})
+    db.add({"idx": 2, "status": "diverged", "reason": "diverged at t = 3 s"})
+    assert [r["failure"] for r in db.rows()] == [None, INFRA, FLIGHT]
+    assert db.done() == {0, 2}
     db.add({"idx": 1, "status": "completed", "params": {}, "wall_s": 1.0})
     assert db.done() == {0, 1, 2}
 

@@ -21,7 +21,7 @@ import numpy as np
 from tracker.batch.lock import FolderLock
 from tracker.batch.report import load_rows, metric, verdict
 from tracker.batch.runner import execute, plan
-from tracker.errors import UserError
+from tracker.errors import UserError, did_you_mean
 from tracker.outputs import check_out_dir, make_out_dir
 from tracker.viz.replay import COMPARE_FILE
 
@@ -54,7 +54,7 @@ def check_laws(names: list[str]) -> list[str]:
         try:
             law_entry(name)
         except ValueError as exc:
-            raise UserError(f"--laws: {exc}") from None
+            raise UserError(f"--laws: {exc}{did_you_mean(name, registered_laws())}") from None
         if name not in out:
             out.append(name)
     if not out:

@@ -3,8 +3,8 @@
 A row's ``failure`` says why a run did not complete: ``flight`` (an outcome of the flight:
 diverged, crashed, trim failed; a resume never flies it again) or ``infrastructure`` (the
 worker died, the log writer died, the scheduler was lost, Ctrl-C: a resume flies it again);
-NULL for a completed run. ``wall_s`` is the run's wall time (``duration_s`` in files from
-before: renamed when the file is opened for writing, read under the new name either way).
+NULL for a completed run. ``wall_s`` is the run's wall time. A file without every column of
+``COLUMNS`` is not a batch database of this version (nothing older was released: no migration).
 
 ``Results.read_only`` (``report``, ``compare``'s table) opens the file with sqlite's
 ``mode=ro`` and checks it is a batch database before reading anything: it never writes.
@@ -17,10 +17,9 @@ import json
 import sqlite3
 import time
 from contextlib import contextmanager
-from fnmatch import fnmatch
 from pathlib import Path
 
-from tracker.errors import UserError
+from tracker.errors import TrackerError, UserError
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT);
@@ -34,15 +33,13 @@ COLUMNS = tuple(
     "idx status reason params metrics series chi0_m k_radps log_path wall_s finished_at "
     "tracking failure".split()
 )  # of runs, in order
-REQUIRED = ("idx", "status", "reason", "params", "metrics", "series")  # of any version
 FLIGHT, INFRA = "flight", "infrastructure"
 JSON_TYPES = {"params": dict, "metrics": dict, "series": list}
 INFRA_ERRORS = ("LogWriterError",)  # besides OSError and MemoryError: the log writer died
 INFRA_WORDS = ("LogWriterError", "MCAP writer", "log writer")  # anywhere in a flight's reason
-OLD_INFRA = ("worker process died%", "dask:%")  # reasons of infrastructure rows before `failure`
 
 
-class StorageError(Exception):
+class StorageError(TrackerError):
     """``results.sqlite`` could not be written (the disk is full, the file went read-only):
     the batch stops (exit 1); the rows committed before stay, and the same command resumes."""
 
@@ -58,7 +55,7 @@ def _check_schema(db: sqlite3.Connection, path: Path) -> set[str]:
     if not {"meta", "runs"} <= tables:
         raise UserError(f"{path}: not a batch database (no meta and runs tables)")
     have = {r[1] for r in db.execute("PRAGMA table_info(runs)")}
-    if missing := [c for c in REQUIRED if c not in have]:
+    if missing := [c for c in COLUMNS if c not in have]:
         raise UserError(f"{path}: not a batch database (runs has no {', '.join(missing)})")
     return have
 
@@ -76,7 +73,9 @@ class Results:
                 self.db = sqlite3.connect(self.path)
             self.columns = _check_schema(self.db, self.path)
             if not read_only:
-                self._migrate()
+                self.db.executescript(SCHEMA)
+                self.db.commit()
+                self.columns = set(COLUMNS)
         except sqlite3.Error as exc:
             raise UserError(f"{self.path}: cannot open ({exc})") from None
 
@@ -88,28 +87,6 @@ class Results:
         if not r.columns:
             raise UserError(f"{path}: not a batch database (no tables)")
         return r
-
-    def _migrate(self) -> None:
-        """Create the tables, or bring a file from an older version up to date."""
-        have = self.columns
-        if have and "wall_s" not in have and "duration_s" in have:
-            self.db.execute("ALTER TABLE runs RENAME COLUMN duration_s TO wall_s")
-        self.db.executescript(SCHEMA)
-        have = {r[1] for r in self.db.execute("PRAGMA table_info(runs)")}
-        for col, kind in (("tracking", "TEXT"), ("wall_s", "REAL"), ("failure", "TEXT")):
-            if col not in have:
-                self.db.execute(f"ALTER TABLE runs ADD COLUMN {col} {kind}")
-        for pattern in OLD_INFRA:
-            self.db.execute(
-                "UPDATE runs SET failure = ? WHERE failure IS NULL AND reason LIKE ?",
-                (INFRA, pattern),
-            )
-        self.db.execute(
-            "UPDATE runs SET failure = ? WHERE failure IS NULL AND status != 'completed'",
-            (FLIGHT,),
-        )
-        self.db.commit()
-        self.columns = set(COLUMNS)
 
     def meta(self) -> dict[str, str]:
         return dict(self.db.execute("SELECT key, value FROM meta")) if self.columns else {}
@@ -170,8 +147,6 @@ class Results:
             raise UserError(f"{self.path}: cannot read the runs ({exc})") from None
 
     def _decode(self, d: dict) -> dict:
-        if "duration_s" in d and "wall_s" not in d:
-            d["wall_s"] = d.pop("duration_s")
         if not isinstance(d["idx"], int) or not isinstance(d["status"], str):
             raise UserError(f"{self.path}: run {d['idx']!r}: no integer idx and text status")
         for k, kind in JSON_TYPES.items():
@@ -181,10 +156,6 @@ class Results:
                 raise UserError(f"{self.path}: run {d['idx']}: {k} is not valid JSON") from None
             if d[k] is not None and not isinstance(d[k], kind):
                 raise UserError(f"{self.path}: run {d['idx']}: {k} is not a JSON {kind.__name__}")
-        d.setdefault("failure", None)
-        if d["failure"] is None and d["status"] != "completed":  # a file from before
-            old = any(fnmatch(d.get("reason") or "", p.replace("%", "*")) for p in OLD_INFRA)
-            d["failure"] = INFRA if old else FLIGHT
         return d
 
 

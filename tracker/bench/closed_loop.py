@@ -278,16 +278,16 @@ def add_arguments(p) -> None:
         "--seconds",
         type=bounded(float, 1.0, 36_000),  # below 1 s a rate is noise (and may be 0)
         default=500.0,
-        help="simulated s per repeat (low2010_auto's)",
+        help="simulated seconds per repeat, s (default: 500, low2010_auto's)",
     )
     p.add_argument(
         "--repeats",
         type=bounded(int, 1, 1000),
         default=7,
-        help="interleaved repeats, the best of each (7)",
+        help="interleaved repeats, the best of each (default: 7)",
     )
-    p.add_argument("--long", action="store_true", help="also a 5000 s run (memory growth)")
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--long", action="store_true", help="also a 5000 s run (default: not)")
+    p.add_argument("--json", action="store_true", help="print JSON (default: a table)")
 
 
 def run(args) -> int:

@@ -84,24 +84,28 @@ def _cmd_trim(args: argparse.Namespace) -> int:
 def add_trim(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("trim", help="trim straight-and-level or a coordinated turn")
     p.add_argument(
-        "--aircraft", default=DEFAULT_AIRCRAFT, help="ours, a bundled JSBSim name, or .xml"
+        "--aircraft",
+        default=DEFAULT_AIRCRAFT,
+        help=f"ours, a bundled JSBSim name, or an .xml path (default: {DEFAULT_AIRCRAFT})",
     )
-    p.add_argument("--airspeed-mps", type=AIRSPEED, required=True)
-    p.add_argument("--altitude-m", type=ALTITUDE, default=300.0)
-    p.add_argument("--heading-deg", type=finite, default=0.0)
+    p.add_argument("--airspeed-mps", type=AIRSPEED, required=True, help="airspeed, m/s (required)")
+    p.add_argument("--altitude-m", type=ALTITUDE, default=300.0, help="altitude, m (default: 300)")
+    p.add_argument(
+        "--heading-deg", type=finite, default=0.0, help="heading, deg from north (default: 0)"
+    )
     turn = p.add_mutually_exclusive_group()
     turn.add_argument(
         "--bank-deg",
         type=within(80.0, "the guard's bank limit"),
-        help="coordinated level turn at this bank",
+        help="coordinated level turn at this bank, deg (default: straight and level)",
     )
     turn.add_argument(
         "--turn-rate-deg-s",
         type=within(360.0, "one turn a second"),
-        help="coordinated turn at this rate",
+        help="coordinated turn at this rate, deg/s (default: straight and level)",
     )
     p.add_argument("--profile", metavar="YAML", help="its trim data (default: the airframe's)")
-    p.add_argument("--json", action="store_true", help="print a JSON object")
+    p.add_argument("--json", action="store_true", help="print a JSON object (default: a table)")
     p.set_defaults(func=_cmd_trim)
 
 
@@ -146,9 +150,15 @@ def _cmd_modes(args: argparse.Namespace) -> int:
 def add_modes(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("modes", help="linearise at trim and list the classic modes")
     p.add_argument(
-        "--aircraft", default=DEFAULT_AIRCRAFT, help="ours, a bundled JSBSim name, or .xml"
+        "--aircraft",
+        default=DEFAULT_AIRCRAFT,
+        help=f"ours, a bundled JSBSim name, or an .xml path (default: {DEFAULT_AIRCRAFT})",
     )
-    p.add_argument("--airspeed-mps", type=AIRSPEED, default=25.0)
-    p.add_argument("--altitude-m", type=ALTITUDE, default=300.0)
-    p.add_argument("--json", action="store_true")
+    p.add_argument(
+        "--airspeed-mps", type=AIRSPEED, default=25.0, help="trim airspeed, m/s (default: 25)"
+    )
+    p.add_argument(
+        "--altitude-m", type=ALTITUDE, default=300.0, help="trim altitude, m (default: 300)"
+    )
+    p.add_argument("--json", action="store_true", help="print a JSON object (default: a table)")
     p.set_defaults(func=_cmd_modes)

@@ -24,9 +24,17 @@ def add_set_argument(p: argparse.ArgumentParser) -> None:
         nargs="+",
         default=[],
         metavar="KEY=VALUE",
-        help="override scenario keys (dotted, values parsed as YAML), e.g. --set "
-        "duration_s=60 tracker.fc_hz=10; several after one --set, or --set repeated",
+        help="override scenario keys (dotted, values parsed as YAML, in the key's own unit), "
+        "e.g. --set duration_s=60 tracker.fc_hz=10; several after one --set, or --set "
+        "repeated (default: none)",
     )
+
+
+def parse_overrides(items: list[str]) -> list[tuple[str, object]]:
+    """``--set`` words as (dotted key, YAML value) pairs; ScenarioError on a malformed one."""
+    from tracker.sim.scenario import parse_overrides as parse  # not at start-up: pydantic
+
+    return parse(items)
 
 
 def split_set_values(argv: Sequence[str]) -> list[str]:
@@ -135,10 +143,6 @@ def positive_up_to(limit: float, why: str):
     return check
 
 
-AIRSPEED = positive_up_to(340.0, "subsonic: below the speed of sound")
-ALTITUDE = positive_up_to(20_000.0, "the band the airframes trim in")
-
-
 def within(limit: float, why: str):
     """Argparse type: a finite number in [-limit, limit] (``why``: the limit's reason)."""
 
@@ -149,5 +153,65 @@ def within(limit: float, why: str):
     return check
 
 
-BANDWIDTH = positive_up_to(50.0, "a 50 Hz inner loop is a servo's")
-RATE = positive_up_to(1000.0, "the scenario's limit for sim_hz and its rates")
+def scenario_key(key: str, *, non_negative: bool = False):
+    """Argparse type: a finite number within the range the scenario model gives ``key``
+    (dotted, e.g. ``tracker.fc_hz``; ``tracker.sim.scenario.Scenario``), so a flag and the key
+    it stands for have one limit, stated once, in the model. ``non_negative``: the lower end
+    is 0 (a magnitude of a signed key, such as a wind component). The model is read when the
+    flag is parsed, not when the parser is built (start-up stays cheap)."""
+
+    def check(text: str) -> float:
+        lo, lo_in, hi, hi_in = key_range(key)
+        if non_negative:
+            lo, lo_in = 0.0, True
+
+        def ok(x):
+            return (x >= lo if lo_in else x > lo) and (x <= hi if hi_in else x < hi)
+
+        span = f"{'[' if lo_in else '('}{lo:g}, {hi:g}{']' if hi_in else ')'}"
+        return _number(text, f"in {span} (as {key})", ok)
+
+    check.__name__ = "scenario_key"
+    return check
+
+
+def key_range(key: str) -> tuple[float, bool, float, bool]:
+    """(low, low included, high, high included) of scenario key ``key``: its field's bounds."""
+    from annotated_types import Ge, Gt, Le, Lt
+
+    from tracker.sim.scenario import Scenario
+
+    info = _field(Scenario, key.split("."))
+    lo, lo_in, hi, hi_in = -math.inf, False, math.inf, False
+    for m in info.metadata:
+        if isinstance(m, Gt | Ge):
+            lo, lo_in = float(m.gt if isinstance(m, Gt) else m.ge), isinstance(m, Ge)
+        elif isinstance(m, Lt | Le):
+            hi, hi_in = float(m.lt if isinstance(m, Lt) else m.le), isinstance(m, Le)
+    return lo, lo_in, hi, hi_in
+
+
+def _field(model, parts: list[str]):
+    """The pydantic FieldInfo of the dotted key ``parts`` under ``model`` (through optional
+    sections and tuples of sections)."""
+    import typing
+
+    from pydantic import BaseModel
+
+    info = model.model_fields[parts[0]]
+    if len(parts) == 1:
+        return info
+    todo = [info.annotation]
+    while todo:
+        t = todo.pop()
+        if isinstance(t, type) and issubclass(t, BaseModel) and parts[1] in t.model_fields:
+            return _field(t, parts[1:])
+        todo.extend(typing.get_args(t))
+    raise KeyError(".".join(parts))
+
+
+# The flags that stand for a scenario key take its range (``scenario_key``):
+AIRSPEED = scenario_key("trajectory.segments.v_r_mps")  # subsonic
+ALTITUDE = scenario_key("altitude_m")  # the band the airframes trim in
+BANDWIDTH = scenario_key("kinematic.airspeed_bw_hz")  # an inner loop, not a servo
+RATE = scenario_key("tracker.fc_hz")  # every rate of a scenario has sim_hz's limit

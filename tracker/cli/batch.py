@@ -4,36 +4,30 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 from pathlib import Path
 
-from tracker.cli.args import add_set_argument
+from tracker.cli.args import add_set_argument, parse_overrides
+from tracker.errors import ExitStatus
 
 
 def _cmd_batch(args: argparse.Namespace) -> int:
+    import tracker.api as api
     from tracker.batch.cluster import check_tls
     from tracker.batch.results import StorageError
-    from tracker.batch.runner import check_jobs, run_batch
-    from tracker.errors import UserError
-    from tracker.sim.scenario import ScenarioError, parse_overrides
+    from tracker.batch.runner import check_jobs
 
     check_jobs(args.jobs)
-    if args.runs is not None and args.runs < 1:
-        raise UserError(f"--runs: must be at least 1, got {args.runs}")
     security = check_tls(args.scheduler, args.tls_ca_file, args.tls_cert, args.tls_key)
-    try:
-        overrides = parse_overrides(args.set)
-    except ScenarioError as exc:
-        raise UserError(str(exc)) from None
+    overrides = parse_overrides(args.set)
     out = out_dir(args.out, "batch", args.scenario)
     try:
-        res = run_batch(
-            Path(args.scenario),
-            out,
+        b = api.batch(
+            args.scenario,
+            out=out,
             runs=args.runs,
             seed=args.seed,
-            jobs=args.jobs or os.cpu_count() or 1,
+            jobs=args.jobs,
             scheduler=args.scheduler,
             security=security,
             logs=args.logs,
@@ -42,10 +36,11 @@ def _cmd_batch(args: argparse.Namespace) -> int:
         )
     except KeyboardInterrupt:
         print(f"interrupted: the same command resumes the batch in {out}")
-        return 130
+        return ExitStatus.INTERRUPTED
     except StorageError as exc:
         print(f"uavtrack-sim: error: {exc}", file=sys.stderr)
-        return 1
+        return ExitStatus.FAILED
+    res = b.counts
     verdicts = ", ".join(f"{k} {v}" for k, v in res["tracking"].items())
     infra = res["infrastructure"]
     again = f", {infra} of them infrastructure: the same command flies them again" if infra else ""
@@ -54,7 +49,7 @@ def _cmd_batch(args: argparse.Namespace) -> int:
         f"now, {res['failed']} failed{again}; tracking: {verdicts}); "
         f"report: uavtrack-sim report {out}"
     )
-    return 0
+    return ExitStatus.OK
 
 
 def out_dir(given: str | None, kind: str, scenario: str) -> Path:
@@ -74,7 +69,7 @@ def one_line_errors(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
 
     def error(message: str):
         print(f"uavtrack-sim: error: {name}: {message}", file=sys.stderr)
-        sys.exit(2)
+        sys.exit(ExitStatus.USAGE)
 
     def parse_known_args(args=None, namespace=None):  # unknown words: this command's error
         ns, extras = parse(args, namespace)
@@ -91,55 +86,89 @@ def one_line_errors(p: argparse.ArgumentParser) -> argparse.ArgumentParser:
 def _cmd_report(args: argparse.Namespace) -> int:
     from tracker.batch.report import check_figures, figures, load_rows, print_summary, summarise
     from tracker.errors import UserError
+    from tracker.viz.replay import COMPARE_FILE
 
     if not args.dir.strip():
         raise UserError("report: DIR is empty (give a batch folder)")
     out = Path(args.dir)
-    rows = load_rows(out)  # read-only; exit 2 on anything that is not a batch database
+    laws = _compare_laws(out / COMPARE_FILE) if (out / COMPARE_FILE).is_file() else None
+    folders = [out / law for law in laws] if laws else [out]
+    rows = [load_rows(d) for d in folders]  # read-only; exit 2 unless each is a batch database
     if not args.no_plots:  # refused before the table, not after it
-        check_figures(out)
-    s = summarise(rows)
+        for d in folders:
+            check_figures(d)
+    summaries = [summarise(r) for r in rows]
     if args.json:
-        print(json.dumps(s, indent=2))
-    else:
-        print_summary(s)
-    if not args.no_plots:
-        for p in figures(rows, out):
+        print(
+            json.dumps(dict(zip(laws, summaries, strict=True)) if laws else summaries[0], indent=2)
+        )
+    for i, (d, r, s) in enumerate(zip(folders, rows, summaries, strict=True)):
+        if not args.json:
+            if laws:
+                print(f"{'' if i == 0 else chr(10)}law {laws[i]} ({d}):")
+            print_summary(s)
+        for p in figures(r, d) if not args.no_plots else ():
             if not args.json:
                 print(f"wrote {p}")
-    return 0
+    return ExitStatus.OK
+
+
+def _compare_laws(path: Path) -> list[str]:
+    """The laws of a compare folder, in order (its compare.json); UserError if unreadable."""
+    from tracker.errors import UserError
+
+    try:
+        laws = json.loads(path.read_text())["laws"]
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise UserError(f"{path}: not a compare table ({type(exc).__name__})") from None
+    if not isinstance(laws, list) or not all(isinstance(x, str) for x in laws):
+        raise UserError(f"{path}: not a compare table (laws is not a list of names)")
+    return laws
 
 
 def add_batch(sub: argparse._SubParsersAction) -> None:
     p = one_line_errors(sub.add_parser("batch", help="Monte-Carlo batch of a scenario (resumable)"))
-    p.add_argument("scenario")
-    p.add_argument("--runs", type=int, help="number of runs (default: montecarlo.runs)")
-    p.add_argument("--seed", type=int, help="root seed (default: the scenario's)")
+    p.add_argument("scenario", help="scenario YAML file, with its montecarlo section (required)")
+    p.add_argument(
+        "--runs", type=int, help="number of runs (default: the scenario's montecarlo.runs)"
+    )
+    p.add_argument(
+        "--seed", type=int, help="root seed of the dispersions (default: the scenario's seed)"
+    )
     g = p.add_mutually_exclusive_group()
-    g.add_argument("--jobs", type=int, help="local worker processes (default: cores)")
+    g.add_argument("--jobs", type=int, help="local worker processes (default: one per core)")
     g.add_argument(
         "--scheduler",
         metavar="tcp://HOST:PORT",
-        help="a Dask distributed scheduler (trusted: tasks and results travel pickled)",
+        help="a Dask distributed scheduler (trusted: tasks and results travel pickled; "
+        "default: local processes)",
     )
     for flag, what in (
         ("--tls-ca-file", "the CA certificate of the cluster"),
         ("--tls-cert", "this client's certificate"),
         ("--tls-key", "this client's private key"),
     ):
-        p.add_argument(flag, metavar="PEM", help=f"with --scheduler tls://...: {what}")
-    p.add_argument("--out", help="batch directory (default: runs/batch_<scenario>)")
+        p.add_argument(
+            flag, metavar="PEM", help=f"with --scheduler tls://...: {what} (default: none)"
+        )
+    p.add_argument("--out", help="batch folder (default: runs/batch_<scenario file stem>)")
     p.add_argument(
         "--logs",
         default="failed",
         metavar="{none,failed,first,all}",
-        help="which runs keep their MCAP log (default: failed; first: run 0 and the failed)",
+        help="which runs keep their run.mcap: none, failed, first (run 0 and the failed) or "
+        "all (default: failed)",
     )
     add_set_argument(p)
-    p.add_argument("--quiet", action="store_true")
+    p.add_argument("--quiet", action="store_true", help="no progress bar (default: shown)")
     p.set_defaults(func=_cmd_batch)
     r = one_line_errors(sub.add_parser("report", help="percentiles and figures of a batch"))
-    r.add_argument("dir")
-    r.add_argument("--json", action="store_true")
-    r.add_argument("--no-plots", action="store_true")
+    r.add_argument(
+        "dir",
+        help="a batch folder (its results.sqlite) or a compare folder (every law's); required",
+    )
+    r.add_argument("--json", action="store_true", help="print JSON (default: tables)")
+    r.add_argument(
+        "--no-plots", action="store_true", help="write no figure (default: write the PNGs)"
+    )
     r.set_defaults(func=_cmd_report)

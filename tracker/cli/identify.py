@@ -100,11 +100,19 @@ def _cmd_identify(args: argparse.Namespace) -> int:
 def add_identify(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("identify", help="identify the autopilot bandwidths from time responses")
     p.add_argument(
-        "--aircraft", default=DEFAULT_AIRCRAFT, help="ours, a bundled JSBSim name, or an .xml path"
+        "--aircraft",
+        default=DEFAULT_AIRCRAFT,
+        help=f"ours, a bundled JSBSim name, or an .xml path (default: {DEFAULT_AIRCRAFT})",
     )
-    p.add_argument("--airspeed-mps", type=AIRSPEED, default=25.0)
-    p.add_argument("--altitude-m", type=ALTITUDE, default=300.0)
-    p.add_argument("--plot", metavar="PNG", help="write the Bode and step figure")
+    p.add_argument(
+        "--airspeed-mps", type=AIRSPEED, default=25.0, help="trim airspeed, m/s (default: 25)"
+    )
+    p.add_argument(
+        "--altitude-m", type=ALTITUDE, default=300.0, help="trim altitude, m (default: 300)"
+    )
+    p.add_argument(
+        "--plot", metavar="PNG", help="write the Bode and step figure here (default: none)"
+    )
     p.add_argument(
         "--profile", metavar="YAML", help="the profile to identify (default: the airframe's)"
     )
@@ -113,13 +121,13 @@ def add_identify(sub: argparse._SubParsersAction) -> None:
         choices=("python", "jsbsim"),
         default="python",
         help="whose loops: the profile's Python ones, or the airframe's own JSBSim autopilot "
-        "(its own_autopilot.yaml by default)",
+        "(its own_autopilot.yaml by default; default: python)",
     )
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--json", action="store_true", help="print a JSON object (default: a table)")
     p.add_argument(
         "--write-profile",
         metavar="PATH",
         help="write the profile with its identified section replaced to PATH (not the "
-        "package's own: python tools/identify_profile.py regenerates that)",
+        "package's own: python tools/identify_profile.py regenerates that; default: write nothing)",
     )
     p.set_defaults(func=_cmd_identify)

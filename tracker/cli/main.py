@@ -21,9 +21,8 @@ from tracker.cli.args import (
     RATE,
     OneLineParser,
     UsageError,
-    non_negative_up_to,
-    positive,
     positive_up_to,
+    scenario_key,
     split_set_values,
 )
 from tracker.cli.batch import add_batch
@@ -34,11 +33,12 @@ from tracker.cli.run import add_run
 from tracker.cli.stdout import StdoutError, guarded_stdout
 from tracker.cli.tune import add_tune
 from tracker.config import one_line
-from tracker.errors import UserError
+from tracker.errors import ExitStatus, UserError
 
-EXIT_FAILED = 1  # a fault that is not bad input: stdout could not take the output
-EXIT_USAGE = 2
-EXIT_INTERRUPTED = 130
+EXIT_FAILED = ExitStatus.FAILED  # a fault that is not bad input: stdout could not take the output
+EXIT_USAGE = ExitStatus.USAGE
+EXIT_INTERRUPTED = ExitStatus.INTERRUPTED
+MAX_FACTOR = 1000.0  # design's loop separation and sampling factors
 
 
 def _cmd_design(args: argparse.Namespace) -> int:
@@ -82,60 +82,84 @@ def _design_text(args: argparse.Namespace) -> str:
 
 def _add_design(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("design", help="tracking gains and control rate from bandwidths, eqs. 26-28")
-    p.add_argument("--airspeed-bw-hz", type=BANDWIDTH, required=True, help="B_v of the autopilot")
-    p.add_argument("--heading-bw-hz", type=BANDWIDTH, required=True, help="B_psi, Hz")
-    p.add_argument("--vr-mps", type=AIRSPEED, required=True, help="reference airspeed V_r, m/s")
+    p.add_argument(
+        "--airspeed-bw-hz",
+        type=BANDWIDTH,
+        required=True,
+        help="B_v, the airspeed autopilot's bandwidth, Hz (required)",
+    )
+    p.add_argument(
+        "--heading-bw-hz",
+        type=BANDWIDTH,
+        required=True,
+        help="B_psi, the heading autopilot's bandwidth, Hz (required)",
+    )
+    p.add_argument(
+        "--vr-mps", type=AIRSPEED, required=True, help="reference airspeed V_r, m/s (required)"
+    )
     p.add_argument(
         "--kx",
-        type=positive_up_to(100.0, "1/s, as tracker.gains.k_x"),
-        help="proposed k_x, 1/s (default: a part of the bound)",
+        type=scenario_key("tracker.gains.k_x"),
+        help="proposed k_x, 1/s (default: --fraction of the bound of eq. 26)",
     )
     p.add_argument(
         "--ky",
-        type=positive_up_to(10.0, "1/m, as tracker.gains.k_y"),
-        help="proposed k_y, 1/m (default: a part of the bound)",
+        type=scenario_key("tracker.gains.k_y"),
+        help="proposed k_y, 1/m (default: --fraction of the bound of eq. 27)",
     )
-    p.add_argument("--fc-hz", type=RATE, help="proposed control rate f_c, Hz")
-    p.add_argument("--fs-hz", type=RATE, help="proposed generator rate f_s, Hz")
+    p.add_argument("--fc-hz", type=RATE, help="proposed control rate f_c, Hz (default: eq. 28)")
+    p.add_argument(
+        "--fs-hz", type=RATE, help="proposed generator rate f_s, Hz (default: none checked)"
+    )
     p.add_argument(
         "--omega-r-max-radps",
-        type=non_negative_up_to(1.0, "as omega_r_radps"),
+        type=scenario_key("trajectory.segments.omega_r_radps", non_negative=True),
         default=0.0,
-        help="max |omega_r|",
+        help="the reference's largest |omega_r|, rad/s (default: 0, straight)",
     )
+    _add_design_rules(p)
+    p.add_argument("--json", action="store_true", help="print a JSON object (default: a table)")
+    p.set_defaults(func=_cmd_design)
+
+
+def _add_design_rules(p: argparse.ArgumentParser) -> None:
+    """The design's factors and the checks it makes (bank, envelope, wind)."""
     p.add_argument(
         "--separation",
-        type=positive_up_to(1000.0, "a loop 1000x slower than the autopilot is none"),
+        type=positive_up_to(MAX_FACTOR, "a loop 1000x slower than the autopilot is none"),
         default=5.0,
-        help="loop separation factor (5)",
+        help="loop separation factor n of eqs. 26-27, dimensionless (default: 5)",
     )
     p.add_argument(
         "--sampling-factor",
-        type=positive_up_to(1000.0, "a control rate 1000x the loop's is a continuous one"),
+        type=positive_up_to(MAX_FACTOR, "a control rate 1000x the loop's is a continuous one"),
         default=30.0,
-        help="eq. 28 factor (30)",
+        help="f_c / B_h factor of eq. 28, dimensionless (default: 30)",
     )
-    p.add_argument("--fraction", type=positive, default=0.5, help="auto gains: fraction of bound")
+    p.add_argument(
+        "--fraction",
+        type=scenario_key("tracker.design_fraction"),
+        default=0.5,
+        help="automatic gains: the fraction of each bound, dimensionless (default: 0.5)",
+    )
     p.add_argument(
         "--bank-limit-deg",
         type=positive_up_to(89.0, "a level turn"),
-        help="bank limit: check the turn's bank (70 %%)",
+        help="bank limit, deg: check the turn's bank against 70 %% of it (default: unchecked)",
     )
     p.add_argument(
         "--envelope-mps",
         type=AIRSPEED,
         nargs=2,
         metavar=("V_MIN", "V_MAX"),
-        help="airspeed envelope: check V_r (and V_r +- wind) against it",
+        help="airspeed envelope, m/s: check V_r (and V_r +- wind) against it (default: none)",
     )
     p.add_argument(
         "--wind-mps",
-        type=non_negative_up_to(100.0, "as wind.*_mps"),
+        type=scenario_key("wind.north_mps", non_negative=True),
         default=0.0,
-        help="steady wind speed |W|, m/s",
+        help="steady wind speed |W|, m/s (default: 0)",
     )
-    p.add_argument("--json", action="store_true", help="print a JSON object")
-    p.set_defaults(func=_cmd_design)
 
 
 def _add_bench(sub: argparse._SubParsersAction) -> None:
@@ -160,10 +184,22 @@ ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
 ]
 
 
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("uavtrack-sim")
+    except PackageNotFoundError:  # a source tree never installed
+        return "0+unknown"
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = OneLineParser(
         prog="uavtrack-sim",
         description="Trajectory tracking testbench for fixed-wing UAVs (Low, IEEE CCA 2010).",
+    )
+    parser.add_argument(
+        "--version", action="version", version=f"%(prog)s {_version()}", help="print the version"
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for add in ADDERS:

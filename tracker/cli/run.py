@@ -6,38 +6,35 @@ import argparse
 import sys
 from pathlib import Path
 
-from tracker.cli.args import add_set_argument
+from tracker.api.flight import Summary
+from tracker.cli.args import add_set_argument, parse_overrides
 from tracker.cli.stdout import silence
 from tracker.cli.text import table
-from tracker.errors import UserError
-from tracker.flight.summary import RunSummary
+from tracker.errors import ExitStatus, FlightError, UserError
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from tracker.flight.run import run_scenario
-    from tracker.sim.scenario import ScenarioError, load_scenario, parse_overrides
+    import tracker.api as api
 
     if args.out is not None and not args.out.strip():
         raise UserError("--out: an empty path (give a folder, or leave --out out for the default)")
+    overrides = parse_overrides(args.set) + ([("seed", args.seed)] if args.seed is not None else [])
+    scn = api.load_scenario(args.scenario, overrides)
+    out = Path(args.out) if args.out else Path("runs") / Path(args.scenario).stem
     try:
-        overrides = parse_overrides(args.set)
-        if args.seed is not None:
-            overrides.append(("seed", args.seed))
-        scn = load_scenario(args.scenario, overrides)
-        out = Path(args.out) if args.out else Path("runs") / Path(args.scenario).stem
-        res = run_scenario(scn, out, progress=not args.quiet, force=args.force)
-    except ScenarioError as exc:
-        raise UserError(str(exc)) from None
-    except ValueError as exc:  # e.g. an untrimmable initial condition
-        raise UserError(str(exc)) from None
+        flight = api.fly(scn, out=out, progress=not args.quiet, force=args.force)
+        status = ExitStatus.OK
+    except FlightError as exc:  # it flew, and did not end as asked: its table still prints
+        flight, status = exc.flight, exc.exit_status
+    s = flight.summary
     if not args.quiet:  # the files are written: a console that fails loses only the text
-        say(table(_rows(res.summary, out), f"{scn.name} (seed {scn.seed})"), sys.stdout)
-        say(verdict_line(res.summary), sys.stdout)
-    if res.unwritten or res.fault:  # the log or the folder failed: one line, whatever --quiet
-        lost = f"; not written: {', '.join(res.unwritten)}" if res.unwritten else ""
-        what = res.summary.reason or f"the flight {res.status}, but not all its files were written"
+        say(table(_rows(s, out), f"{s.scenario} (seed {s.seed})"), sys.stdout)
+        say(verdict_line(s), sys.stdout)
+    if flight.unwritten or flight.fault:  # the log or the folder failed: one line, whatever --quiet
+        lost = f"; not written: {', '.join(flight.unwritten)}" if flight.unwritten else ""
+        what = s.reason or f"the flight {s.status}, but not all its files were written"
         say(f"uavtrack-sim: error: {what}{lost}", sys.stderr)
-    return res.exit_code
+    return status
 
 
 def say(text: str, stream) -> None:
@@ -52,7 +49,7 @@ def say(text: str, stream) -> None:
         silence(stream)
 
 
-def _rows(s: RunSummary, out: Path) -> list[tuple[str, str]]:
+def _rows(s: Summary, out: Path) -> list[tuple[str, str]]:
     """The metrics table printed after a run."""
     m = s.metrics
     nan = float("nan")
@@ -93,13 +90,13 @@ def _rows(s: RunSummary, out: Path) -> list[tuple[str, str]]:
         ("output", f"{out}/run.mcap, summary.json, fig5.png"),
     ]
     rows += [("design warning", v) for v in d["violations"]]
-    for sat in s.analysis.saturations if s.analysis else ():
+    for sat in s.saturations:
         end = "end of run" if sat.ongoing else f"{sat.end_s:.1f} s"
         rows.append((f"{sat.what} saturated", f"from {sat.start_s:.1f} s to {end}"))
     return rows
 
 
-def verdict_line(s: RunSummary) -> str:
+def verdict_line(s: Summary) -> str:
     """The tracking verdict on its own line (the exit status does not carry it)."""
     return f"tracking: {(s.tracking or 'unknown').upper()} ({s.tracking_reason})"
 
@@ -110,16 +107,19 @@ def _bank_frac(frac: float) -> str:
 
 def add_run(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="fly a scenario (also: uavtrack-sim scenario.yaml)")
-    p.add_argument("scenario", help="scenario YAML file")
-    p.add_argument("--out", help="output directory (default: runs/<scenario file stem>)")
-    p.add_argument("--seed", type=int, help="override the scenario's seed")
+    p.add_argument("scenario", help="scenario YAML file (required)")
+    p.add_argument("--out", help="output folder (default: runs/<scenario file stem>)")
+    p.add_argument("--seed", type=int, help="the run's seed (default: the scenario's seed)")
     add_set_argument(p)
     p.add_argument(
-        "--quiet", action="store_true", help="no progress bar, no table, no verdict line"
+        "--quiet",
+        action="store_true",
+        help="no progress bar, no table, no verdict line (default: all shown)",
     )
     p.add_argument(
         "--force",
         action="store_true",
-        help="replace a previous run's files in DIR (refused if DIR holds anything else)",
+        help="replace a previous run's files in --out (refused if it holds anything else; "
+        "default: refuse a folder that is not empty)",
     )
     p.set_defaults(func=_cmd_run)

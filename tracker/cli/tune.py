@@ -98,19 +98,37 @@ def add_tune(sub: argparse._SubParsersAction) -> None:
         help="find the envelope, design and identify the autopilot of any JSBSim fixed-wing",
     )
     p.add_argument(
-        "--aircraft", required=True, help="ours, a bundled JSBSim aircraft name, or an .xml path"
+        "--aircraft",
+        required=True,
+        help="ours, a bundled JSBSim aircraft name, or an .xml path (required)",
     )
-    p.add_argument("--altitude-m", type=ALTITUDE, default=300.0)
-    p.add_argument("--out", required=True, metavar="PROFILE.yaml", help="the profile to write")
+    p.add_argument(
+        "--altitude-m", type=ALTITUDE, default=300.0, help="design altitude, m (default: 300)"
+    )
+    p.add_argument(
+        "--out", required=True, metavar="PROFILE.yaml", help="the profile to write (required)"
+    )
     p.add_argument(
         "--rate-hz",
         type=positive_up_to(1000.0, "a profile's rate_hz"),
         default=20.0,
-        help="the autopilot's rate (20)",
+        help="the autopilot's rate, Hz (default: 20)",
     )
-    p.add_argument("--speeds", type=whole_in(3, 20), default=3, help="airspeeds designed at (>= 3)")
-    p.add_argument("--coarse", action="store_true", help="coarser design grids (faster)")
-    p.add_argument("--no-identify", action="store_true", help="skip the identification on JSBSim")
-    p.add_argument("--json", action="store_true", help="print the profile as JSON")
-    p.add_argument("--quiet", action="store_true", help="no progress bar, no table")
+    p.add_argument(
+        "--speeds", type=whole_in(3, 20), default=3, help="airspeeds designed at, >= 3 (default: 3)"
+    )
+    p.add_argument(
+        "--coarse", action="store_true", help="coarser design grids, faster (default: fine)"
+    )
+    p.add_argument(
+        "--no-identify",
+        action="store_true",
+        help="skip the identification on JSBSim (default: identify)",
+    )
+    p.add_argument(
+        "--json", action="store_true", help="print the profile as JSON (default: a table)"
+    )
+    p.add_argument(
+        "--quiet", action="store_true", help="no progress bar, no table (default: both shown)"
+    )
     p.set_defaults(func=_cmd_tune)
