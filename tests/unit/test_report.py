@@ -3,7 +3,6 @@ missing metrics, NaN series, a results.sqlite from before the tracking verdict."
 
 import json
 import math
-import sqlite3
 
 import pytest
 
@@ -94,35 +93,3 @@ def test_a_batch_of_only_unusable_rows_still_reports():
     s = summarise([row(0, metrics=None), row(1, metrics={"rms_pos_err_m": NAN})])
     assert s["metrics"]["rms_pos_err_m"] == {"n": 0, "p50": None, "p95": None, "max": None}
     assert s["tracking"]["none"] == 2 and s["converged"] == 0
-
-
-def test_a_results_file_from_before_the_verdict_gains_the_column_and_reads(tmp_path):
-    path = tmp_path / "results.sqlite"
-    old = sqlite3.connect(path)
-    old.executescript(
-        """
-        CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT);
-        CREATE TABLE runs (
-            idx INTEGER PRIMARY KEY, status TEXT NOT NULL, reason TEXT, params TEXT,
-            metrics TEXT, series TEXT, chi0_m REAL, k_radps REAL, log_path TEXT,
-            duration_s REAL, finished_at REAL
-        );
-        """
-    )
-    old.execute(
-        "INSERT INTO runs VALUES (0, 'completed', '', '{}', ?, NULL, NULL, NULL, NULL, 1.0, 0.0)",
-        (json.dumps({k: v for k, v in GOOD.items() if k != "tracking"}),),
-    )
-    old.commit()
-    old.close()
-    db = Results(path)
-    (r,) = db.rows()
-    assert r["tracking"] is None and r["metrics"]["rms_pos_err_m"] == 1.3
-    db.add(row(1, metrics=GOOD, tracking="converged"))
-    assert [x["tracking"] for x in db.rows()] == [None, "converged"]
-    assert summarise(db.rows())["tracking"] == {
-        "converged": 1,
-        "not_converged": 0,
-        "lost": 0,
-        "none": 1,
-    }

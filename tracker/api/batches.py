@@ -76,7 +76,7 @@ class Batch:
         """One row per run of results.sqlite: idx, status, reason, tracking (the verdict),
         failure, wall_s, log_path, then its dispersed parameters and its metrics."""
         pd = pandas_module()
-        return pd.DataFrame(_frame_rows(self.rows)).set_index("idx", drop=False)
+        return pd.DataFrame(_frame_rows(self.rows))
 
 
 def batch(
@@ -136,7 +136,7 @@ class Comparison:
         recs = [
             r for law in self.laws for r in _frame_rows(load_rows(self.out / law), {"law": law})
         ]
-        return pd.DataFrame(recs).set_index(["law", "idx"], drop=False)
+        return pd.DataFrame(recs)
 
 
 def compare(

@@ -35,7 +35,9 @@ def load_scenario(source: ScenarioSource, overrides: Overrides | None = None) ->
     if not isinstance(source, Mapping):
         source = Path(source)
         if not source.exists():
-            raise ScenarioError(f"{source}: no such scenario file{_near_file(source)}")
+            raise ScenarioError(
+                f"{source}: cannot read the scenario (no such file){_near_file(source)}"
+            )
     return _load(source, pairs)
 
 
