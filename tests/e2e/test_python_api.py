@@ -182,3 +182,27 @@ def test_import_tracker_loads_no_heavy_module():
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     assert res.returncode == 0 and res.stdout.strip() == "[]", res.stderr
+
+
+def test_the_python_api_example_flies_plots_and_compares_two_laws(tmp_path):
+    import subprocess
+
+    out = tmp_path / "ex"
+    env = dict(os.environ, MPLCONFIGDIR=str(tmp_path / "mpl"), TQDM_DISABLE="1")
+    res = subprocess.run(
+        [sys.executable, str(ROOT / "examples" / "python_api.py"), "--duration-s", "20"]
+        + ["--runs", "1", "--out", str(out)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=600,
+    )
+    assert res.returncode == 0, res.stderr
+    assert "tracking converged" in res.stdout
+    assert (out / "fly.png").stat().st_size > 10_000 and (out / "compare.png").stat().st_size
+    rows = [
+        line.split()
+        for line in res.stdout.splitlines()
+        if line.split()[:1] in (["low2010"], ["npfg"])
+    ]
+    assert [r[:2] for r in rows] == [["low2010", "0"], ["npfg", "0"]]  # one row per (law, run)

@@ -7,10 +7,10 @@ bytes are read back by the same reader as a file (``tracker.log.runlog.read_log`
 flight in memory and its log on disk give the same arrays for every topic, by construction:
 one writer, one reader, no second code path to drift. No file is written.
 
-Cost: the frames are held until the flight ends (about 0.2 kB per /aircraft/state message
-and less for the others: ~3 MB per simulated minute at the default 120 Hz state rate), and the
-encoding happens after the flight, in this process (the writer process does it during the
-flight, on another core). For long flights, ``out=`` streams to disk instead.
+Cost: the frames are held until the flight ends (measured: 0.5 MB per simulated minute on
+the Aerosonde, whose state is logged at its 20 Hz step; several times that at a 120 Hz state
+rate), and the encoding happens after the flight, in this process (the writer process does it
+during the flight, on another core). For long flights, ``out=`` streams to disk instead.
 """
 
 from __future__ import annotations
