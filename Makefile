@@ -1,15 +1,16 @@
-# Two entry points (see README): `make demo` and `make test`. Both create .venv when missing.
+# Two entry points (see README): `make demo` and `make test` (lint, docs, the suite). Both create
+# .venv when missing.
 PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: demo test test-fast lint format clean
+.PHONY: demo test test-fast lint docs format clean
 
 $(STAMP): pyproject.toml setup.py tracker/navigation/_ekfc.c
 	test -d $(VENV) || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e ".[dev]"
+	$(BIN)/python -m pip install --quiet -e ".[dev,docs]"
 	touch $(STAMP)
 
 demo: $(STAMP)
@@ -21,7 +22,11 @@ lint: $(STAMP)
 	$(BIN)/lint-imports
 	$(BIN)/python tools/check_sizes.py
 
-test: lint
+# the documentation site, warnings as errors; the reference pages are generated from the code
+docs: $(STAMP)
+	$(BIN)/sphinx-build -W --keep-going -q -b html docs build/docs
+
+test: lint docs
 	$(BIN)/python -m pytest -q -n auto --dist loadfile
 
 # the unit tier alone (pure numerics, no JSBSim flight): under a minute

@@ -31,6 +31,7 @@ from tracker.cli.compare import add_compare
 from tracker.cli.identify import add_identify
 from tracker.cli.replay import add_replay
 from tracker.cli.run import add_run
+from tracker.cli.schema import add_schema
 from tracker.cli.stdout import StdoutError, guarded_stdout
 from tracker.cli.tune import add_tune
 from tracker.config import one_line
@@ -157,6 +158,7 @@ ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
     add_batch,
     add_compare,
     _add_bench,
+    add_schema,
 ]
 
 

@@ -1,0 +1,80 @@
+"""``uavtrack-sim schema``: the JSON Schema of the scenario format, for editors.
+
+``uavtrack-sim schema > scenario.schema.json``, then a scenario file's first line
+``# yaml-language-server: $schema=scenario.schema.json`` gives it completion and checks
+(docs: "Editor support"). The schema is ``Scenario.model_json_schema()`` with ``tracker.law``
+written as a scenario writes it (a law's name, or ``{kind: NAME, ...its own keys}`` for every
+registered law) and the old ``noise`` section while the loader still reads it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from tracker.sim.registry import LAWS
+from tracker.sim.scenario import Scenario
+
+try:  # the old spelling of the navigation keys, while the loader still reads it
+    from tracker.sim.sections import NoiseSpecModel
+except ImportError:  # pragma: no cover - gone with the old spelling
+    NoiseSpecModel = None
+
+DIALECT = "https://json-schema.org/draft/2020-12/schema"
+
+
+def _law_schema(defs: dict) -> dict:
+    """``tracker.law``: a registered name, or a mapping of ``kind`` and that law's own keys."""
+    names = sorted(LAWS)
+    forms = []
+    for name in names:
+        params = LAWS[name].params.model_json_schema(ref_template="#/$defs/{model}")
+        defs.update(params.pop("$defs", {}))
+        props = {"kind": {"const": name, "description": LAWS[name].summary}}
+        props.update(params.get("properties", {}))
+        forms.append(
+            {
+                "type": "object",
+                "title": name,
+                "properties": props,
+                "required": ["kind"],
+                "additionalProperties": False,
+            }
+        )
+    return {
+        "description": "the tracking law: a registered name, or {kind: NAME, ...its own keys}",
+        "default": "low2010",
+        "anyOf": [{"type": "string", "enum": names}, {"oneOf": forms}],
+    }
+
+
+def scenario_json_schema() -> dict:
+    """The JSON Schema (draft 2020-12) of a scenario file as the loader reads it."""
+    schema = Scenario.model_json_schema(ref_template="#/$defs/{model}")
+    defs = schema["$defs"]
+    defs["LawSpec"] = _law_schema(defs)
+    defs["TrackerSpec"]["properties"]["law"] = {"$ref": "#/$defs/LawSpec"}
+    defs.pop("Frozen", None)  # only the untyped params of LawSpec pointed at it
+    if NoiseSpecModel is not None:
+        noise = NoiseSpecModel.model_json_schema(ref_template="#/$defs/{model}")
+        noise["description"] = "the old spelling of navigation's keys (gps, heading, airspeed)"
+        noise["deprecated"] = True
+        schema["properties"]["noise"] = {"anyOf": [noise, {"type": "null"}]}
+    return {"$schema": DIALECT, **schema, "title": "uavtrack-sim scenario"}
+
+
+def _cmd_schema(args: argparse.Namespace) -> int:
+    sys.stdout.write(json.dumps(scenario_json_schema(), indent=2) + "\n")
+    return 0
+
+
+def add_schema(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "schema",
+        help="print the JSON Schema of the scenario format (for an editor's YAML language server)",
+        description="Print the JSON Schema of the scenario format on stdout: "
+        "`uavtrack-sim schema > scenario.schema.json`, then name it on a scenario's first line "
+        "as `# yaml-language-server: $schema=scenario.schema.json`.",
+    )
+    p.set_defaults(func=_cmd_schema)
