@@ -32,3 +32,5 @@ autodoc_member_order = "bysource"
 html_theme = "furo"
 html_title = "uavtrack-sim"
 html_static_path = []
+# the help texts and pages write flags as --set: no typographic dashes or quotes
+smartquotes = False

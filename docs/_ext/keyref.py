@@ -196,7 +196,7 @@ def default_text(info) -> str:
     if d is PydanticUndefined and info.default_factory is not None:
         d = info.default_factory()
     if isinstance(d, BaseModel):
-        return "(section)"
+        return ""
     if d is None:
         return "none"
     if isinstance(d, tuple):
@@ -297,14 +297,11 @@ def load_meanings() -> dict:
 
 
 def markdown_table(rows: list[Row]) -> str:
-    head = (
-        "| key | type | default | range | unit | meaning |\n| --- | --- | --- | --- | --- | --- |\n"
-    )
-
-    def cell(t: str) -> str:
-        return t.replace("|", "\\|") if "\\|" not in t else t
-
-    return head + "".join(
-        f"| `{r.key}` | {r.type} | {r.default} | {r.range} | {r.unit} | {cell(r.meaning)} |\n"
-        for r in rows
-    )
+    """The rows as a MyST definition list: the key, then its type, default, range and unit on
+    one line and its meaning below (a six-column table is too wide for the meanings)."""
+    out = []
+    for r in rows:
+        facts = [r.type or "-", f"default {r.default}" if r.default else ""]
+        facts += [f"range {r.range}" if r.range else "", r.unit]
+        out.append(f"`{r.key}`\n: {' · '.join(f for f in facts if f)}\n\n  {r.meaning}\n\n")
+    return "".join(out)

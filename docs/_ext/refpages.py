@@ -66,7 +66,7 @@ def scenario_tables() -> tuple[Table, dict[str, Table], Table, list[str]]:
             for k, (a, b) in LEGACY_NOISE_KEYS.items()
         }
         main.rows.append(
-            Row("noise", "section", "(section)", "", "", "the old spelling of `navigation`'s keys")
+            Row("noise", "section", "", "", "", "the old spelling of `navigation`'s keys")
         )
         noise = Table("noise")
         Walker(old).walk(NoiseSpecModel, noise, prefix="noise.")

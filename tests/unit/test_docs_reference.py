@@ -30,7 +30,8 @@ import keyref  # noqa: E402
 import refpages  # noqa: E402
 
 pytestmark = pytest.mark.unit
-ROW = re.compile(r"^\| `([^`]+)` \|", re.M)
+ROW = re.compile(r"^\| `([^`]+)` \|", re.M)  # a table's row
+TERM = re.compile(r"^`([^`]+)`$", re.M)  # a definition list's term
 
 
 def _resolve(node: dict, defs: dict) -> dict:
@@ -62,7 +63,10 @@ def schema_keys(node: dict, defs: dict, prefix: str = "") -> set[str]:
 def page_sections(md: str) -> dict[str, set[str]]:
     """The keys of each ``##``/``###`` part of a generated page, by its heading."""
     parts = re.split(r"^#{2,3} (.+)$", md, flags=re.M)
-    return {parts[i]: set(ROW.findall(parts[i + 1])) for i in range(1, len(parts), 2)}
+    return {
+        parts[i]: set(ROW.findall(parts[i + 1]) + TERM.findall(parts[i + 1]))
+        for i in range(1, len(parts), 2)
+    }
 
 
 @pytest.fixture(scope="module")
