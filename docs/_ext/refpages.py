@@ -171,10 +171,11 @@ def log_page() -> tuple[str, list[str]]:
         parts.append(f"## `uavtrack.{name}`\n\n| field | number | unit |\n| --- | --- | --- |\n")
         parts += [f"| `{f}` | {i} | {unit_of(f) or '-'} |\n" for i, f in enumerate(fields, 1)]
         parts.append("\n")
+    summary, problems = summary_part()
+    parts.append(summary)
     meanings = load_meanings()["metrics"]
     comments = source_comments(Metrics)
     parts.append("## `summary.json` `metrics`\n\n| key | unit | meaning |\n| --- | --- | --- |\n")
-    problems = []
     for f in dataclasses.fields(Metrics):
         meaning = " ".join(str(meanings.get(f.name) or comments.get(f.name, "")).split())
         if not meaning:
@@ -186,3 +187,30 @@ def log_page() -> tuple[str, list[str]]:
         if k not in {f.name for f in dataclasses.fields(Metrics)}
     ]
     return "".join(parts), problems
+
+
+def summary_keys() -> list[str]:
+    """The top-level keys of ``summary.json``, as ``RunSummary.to_dict`` writes them."""
+    from tracker.flight.summary import RunSummary
+
+    blank = {f.name: None for f in dataclasses.fields(RunSummary)}
+    return list(RunSummary(**blank).to_dict())
+
+
+def summary_part() -> tuple[str, list[str]]:
+    from tracker.flight.summary import RunSummary
+
+    meanings = load_meanings()["summary"]
+    comments = source_comments(RunSummary)
+    keys = summary_keys()
+    parts = ["## `summary.json`\n\n| key | meaning |\n| --- | --- |\n"]
+    problems = []
+    for key in keys:
+        meaning = " ".join(str(meanings.get(key) or comments.get(key, "")).split())
+        if not meaning:
+            problems.append(f"summary.json: {key!r} has no meaning (a comment or meanings.yaml)")
+        parts.append(f"| `{key}` | {meaning} |\n")
+    problems += [
+        f"summary: meanings.yaml names {k!r}, which is no key" for k in meanings if k not in keys
+    ]
+    return "".join(parts) + "\n", problems
