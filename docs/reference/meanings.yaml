@@ -94,7 +94,7 @@ scenario:
   navigation.gps: "a fix's error model, its rate and its age"
   navigation.gps.model: >-
     the error of a fix: `white` (independent each fix: the paper's) or `gauss_markov` (a
-    first-order Gauss-Markov wander, see Navigation)
+    first-order Gauss-Markov wander, the navigation theory page)
   navigation.gps.sigma_x_m: >-
     north: `white`: each fix's standard deviation (the paper: 3 m); `gauss_markov`: the
     stationary one (Beard and McLain: 4.93 m)
@@ -115,7 +115,7 @@ scenario:
   navigation.heading.bias_rad: "its constant bias"
   navigation.airspeed: "the airspeed sensor"
   navigation.airspeed.sigma_mps: "airspeed sensor noise, white (each control sample; with `ekf`, each aircraft step)"
-  navigation.imu: "`ekf` only: the IMU's noise; defaults the ADIS16448 MEMS IMU (see Navigation)"
+  navigation.imu: "`ekf` only: the IMU's noise; defaults the ADIS16448 MEMS IMU (the navigation theory page)"
   navigation.imu.gyro_noise_radps_per_sqrt_hz: "the gyros' white noise density, each axis"
   navigation.imu.gyro_bias_walk_radps_per_sqrt_s: "the gyros' bias random walk, each axis"
   navigation.imu.gyro_turn_on_bias_radps: "the gyros' turn-on bias sigma, each axis"
