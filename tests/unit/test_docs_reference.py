@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import re
+import shlex
 import sys
 from pathlib import Path
 
@@ -195,3 +196,38 @@ def test_the_schema_command_prints_the_schema(capsys):
     assert printed == json.loads(json.dumps(scenario_json_schema()))
     assert printed["$schema"].endswith("2020-12/schema")
     assert printed["additionalProperties"] is False  # unknown keys are errors, as at load
+
+
+def doc_commands() -> list[tuple[str, str]]:
+    """(page, command) of every ``uavtrack-sim`` line of the pages' ``sh`` blocks and every
+    inline command that names a shipped scenario."""
+    out = []
+    for page in sorted((ROOT / "docs").rglob("*.md")):
+        text, name = page.read_text(), str(page.relative_to(ROOT))
+        for block in re.findall(r"```sh\n(.*?)```", text, re.S):
+            lines = (line.split("#")[0].strip() for line in block.splitlines())
+            out += [(name, line) for line in lines if line.startswith("uavtrack-sim ")]
+        spans = re.findall(r"`(uavtrack-sim [^`]+)`", text.replace("\n", " "))
+        out += [(name, s) for s in spans if "scenarios/" in s]
+    return out
+
+
+def test_every_command_the_pages_show_parses():
+    from tracker.cli.args import UsageError, split_set_values
+    from tracker.cli.main import build_parser
+
+    parser = build_parser()
+    commands = set(parser._subparsers._group_actions[0].choices)
+    shown = doc_commands()
+    assert len(shown) > 10
+    for page, line in shown:
+        argv = shlex.split(line.split(">")[0])[1:]
+        if argv and argv[0] not in commands:
+            argv.insert(0, "run")  # `uavtrack-sim scenario.yaml`
+        try:
+            parser.parse_args(split_set_values(argv))
+        except UsageError as exc:
+            pytest.fail(f"{page}: {line}: {exc}")
+        for word in argv:
+            if word.startswith("scenarios/"):
+                assert (ROOT / word).is_file(), f"{page}: {line}: no {word}"
