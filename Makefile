@@ -38,4 +38,4 @@ format: $(STAMP)
 	$(BIN)/ruff check --fix .
 
 clean:
-	rm -rf $(VENV) runs build *.egg-info tracker/navigation/*.so
+	rm -rf $(VENV) runs build *.egg-info tracker/navigation/*.so docs/reference/_generated

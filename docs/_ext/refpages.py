@@ -23,9 +23,10 @@ except ImportError:  # pragma: no cover - gone with the old spelling
 
 def registered_laws() -> list[tuple[str, type, str]]:
     """(name, params model, one-line summary) of every registered law, by name."""
-    from tracker.sim.registry import LAWS
+    from tracker.sim.registry import LAWS, law_entry
 
-    return [(name, e.params, e.summary) for name, e in sorted(LAWS.items())]
+    entries = [law_entry(name) for name in sorted(LAWS)]
+    return [(e.name, e.params, e.summary) for e in entries]
 
 
 def distribution_models() -> list[type]:

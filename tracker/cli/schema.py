@@ -13,7 +13,7 @@ import argparse
 import json
 import sys
 
-from tracker.sim.registry import LAWS
+from tracker.sim.registry import LAWS, law_entry
 from tracker.sim.scenario import Scenario
 
 try:  # the old spelling of the navigation keys, while the loader still reads it
@@ -29,9 +29,10 @@ def _law_schema(defs: dict) -> dict:
     names = sorted(LAWS)
     forms = []
     for name in names:
-        params = LAWS[name].params.model_json_schema(ref_template="#/$defs/{model}")
+        entry = law_entry(name)
+        params = entry.params.model_json_schema(ref_template="#/$defs/{model}")
         defs.update(params.pop("$defs", {}))
-        props = {"kind": {"const": name, "description": LAWS[name].summary}}
+        props = {"kind": {"const": name, "description": entry.summary}}
         props.update(params.get("properties", {}))
         forms.append(
             {
