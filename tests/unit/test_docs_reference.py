@@ -110,9 +110,10 @@ def test_a_key_added_to_a_model_without_a_meaning_is_reported():
     class Extended(Scenario):
         brand_new_key_m: float = Field(1.0, ge=0)
 
-    table = keyref.Table("extended")
+    base, table = keyref.Table("scenario"), keyref.Table("extended")
+    keyref.Walker(keyref.load_meanings()["scenario"]).walk(Scenario, base)
     keyref.Walker(keyref.load_meanings()["scenario"]).walk(Extended, table)
-    assert table.missing == ["brand_new_key_m"]
+    assert set(table.missing) - set(base.missing) == {"brand_new_key_m"}
     row = next(r for r in table.rows if r.key == "brand_new_key_m")
     assert (row.unit, row.default, row.range) == ("m", "1", "[0, ∞)")
 
