@@ -247,6 +247,7 @@ profile:
   trim.elevator_guess: "the trim's first guess of the elevator"
   trim.settle_min_s: "the frozen evaluation lets the engines settle at least this long"
   trim.settle_max_s: "and at most this long"
+  trim.preload_s: "how long the trim first holds the surfaces at their lower limits, so free play is taken up from below; none: a fixed preload where an actuator has free play (hysteresis), else 0"
   identified: "the identified bandwidths: one point, or one per airspeed (`tune` identifies at three or more; linear between them)"
   identified[].airspeed_mps: "the trim airspeed of the point"
   identified[].altitude_m: "the trim altitude of the point"
