@@ -232,3 +232,12 @@ def test_every_command_the_pages_show_parses():
         for word in argv:
             if word.startswith("scenarios/"):
                 assert (ROOT / word).is_file(), f"{page}: {line}: no {word}"
+
+
+def test_the_readmes_links_into_the_docs_resolve():
+    text = (ROOT / "README.md").read_text()
+    links = re.findall(r"\]\(([^)#]+)(?:#[^)]*)?\)", text)
+    local = [link for link in links if "://" not in link]
+    assert len(local) > 10
+    assert [link for link in local if not (ROOT / link).exists()] == []
+    assert len(text.splitlines()) <= 300  # a front page
