@@ -195,8 +195,14 @@ def default_text(info) -> str:
     d = info.default
     if d is PydanticUndefined and info.default_factory is not None:
         d = info.default_factory()
-    if isinstance(d, BaseModel):
-        return ""
+    if isinstance(d, BaseModel):  # a section at its defaults says nothing; a value does
+        try:
+            if type(d)() == d and all(_is_model(a) for a in _strip(info.annotation)):
+                return ""
+        except ValueError:  # a model with required keys: its default is a value
+            pass
+        items = ", ".join(f"{k}: {_num(v)}" for k, v in d.model_dump().items())
+        return f"`{{{items}}}`"
     if d is None:
         return "none"
     if isinstance(d, tuple):

@@ -55,6 +55,7 @@ def scenario_tables() -> tuple[Table, dict[str, Table], Table, list[str]]:
         walker.used.add("tracker.law.kind")
         meaning = " ".join(meanings["scenario"]["tracker.law.kind"].split())
         names = ", ".join(f"`{n}`" for n, _, _ in registered_laws())
+        table.rows[-1].type = "a law's name, or a section: `{kind: NAME, ...its own keys}`"
         table.rows.append(Row("tracker.law.kind", names, "`low2010`", "", "", meaning))
 
     walker.special["tracker.law"] = law_kind

@@ -75,8 +75,8 @@ scenario:
   tracker.gains: >-
     `auto` (designed from the bandwidths, eqs. 26-28: the lowest identified over the
     reference's V_r range) or `{k_x, k_y}`
-  tracker.gains.k_x: "the along-track gain k_x of eq. (22)"
-  tracker.gains.k_y: "the cross-track gain k_y of eq. (23)"
+  tracker.gains.k_x: "the along-track gain k_x of eq. (22), 1/s"
+  tracker.gains.k_y: "the cross-track gain k_y of eq. (23), 1/m"
   tracker.fc_hz: "control rate f_c"
   tracker.envelope: >-
     airspeed envelope applied to V_c; default the profile's (20, 35); a reference V_r outside
@@ -174,8 +174,8 @@ scenario:
   montecarlo.pid_gain_scale: "every kp, ki, kd of the autopilot profile (JSBSim aircraft)"
   montecarlo.inner_bw_scale: "both inner-loop bandwidths of the kinematic aircraft"
   montecarlo.gains: "a sweep: run i flies grid point i mod (len k_x * len k_y)"
-  montecarlo.gains.k_x: "the k_x values of the sweep"
-  montecarlo.gains.k_y: "the k_y values of the sweep"
+  montecarlo.gains.k_x: "the k_x values of the sweep, 1/s"
+  montecarlo.gains.k_y: "the k_y values of the sweep, 1/m"
   montecarlo.law: >-
     the tracking law by registry name, `{dist: choice, values: [low2010, low2010_wind]}`
     (drawn per run) or `{dist: grid, values: [...]}` (swept, first among the grids); an
