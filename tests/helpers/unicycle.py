@@ -13,34 +13,26 @@ import math
 
 import numpy as np
 
-from tracker.laws.path import ReferencePath, sample_path
+from tracker.laws.path import ReferencePath
 from tracker.messages import NavEstimate, ReferencePose
-from tracker.reference.generator import ReferenceGenerator, Segment
+from tracker.reference.generator import Segment
+from tracker.reference.mission import MARGIN_S, segments_mission
 from tracker.units import G_MPS2
 
 
 def line_path(v_mps: float = 25.0, duration_s: float = 200.0, fs_hz: float = 50.0):
     """A straight path north from the origin at V_r = v_mps."""
-    gen = ReferenceGenerator(0.0, 0.0, 0.0, [Segment(duration_s, v_mps, 0.0)], fs_hz)
-    return sample_path(gen, duration_s)
+    return segments_mission((0.0, 0.0, 0.0), [Segment(duration_s, v_mps, 0.0)], duration_s)
 
 
 def circle_path(v_mps=25.0, omega_radps=0.05, duration_s=300.0, fs_hz=50.0) -> ReferencePath:
     """The paper's circle (radius v / omega), starting north from the origin."""
-    gen = ReferenceGenerator(0.0, 0.0, 0.0, [Segment(duration_s, v_mps, omega_radps)], fs_hz)
-    return sample_path(gen, duration_s)
+    segs = [Segment(duration_s, v_mps, omega_radps)]
+    return segments_mission((0.0, 0.0, 0.0), segs, duration_s + MARGIN_S)
 
 
 def ref_at(path: ReferencePath, t_s: float) -> ReferencePose:
-    i = path.index_at(t_s)
-    return ReferencePose(
-        i / path.fs_hz,
-        float(path.x_m[i]),
-        float(path.y_m[i]),
-        float(path.psi_rad[i]),
-        float(path.v_mps[i]),
-        float(path.omega_radps[i]),
-    )
+    return path.pose_at_t(t_s)
 
 
 def nav(x_m: float, y_m: float, chi_rad: float, v_mps: float) -> NavEstimate:

@@ -140,7 +140,9 @@ def test_in_a_wind_the_envelope_cannot_fly_the_ground_law_holds_the_path_and_hal
     feedforward here) while the along-track error swings within +-M, M = 48.6 m, half the
     97 m each lap forces (tests/unit/test_along_track.py), and never more."""
     from tracker.laws.along_track import along_track_plan
-    from tracker.sim.path_error import path_distance_m
+    from tracker.reference.generator import Segment
+    from tracker.reference.mission import segments_mission
+    from tracker.sim.path_error import path_errors
 
     wind = (6.0, 8.0)
     m = along_track_plan(25.0, 0.05, wind, (20.0, 35.0), 0.0).bound_m
@@ -156,7 +158,8 @@ def test_in_a_wind_the_envelope_cannot_fly_the_ground_law_holds_the_path_and_hal
     )
     late = c["t_s"] >= 150.0  # two laps on: the start's own transient is over
     e = pos_err(c)[late]
-    path = path_distance_m(c["x_m"], c["y_m"], c["x_r_m"], c["y_r_m"])[late]
+    circle = segments_mission((0.0, 0.0, 0.0), [Segment(400.0, 25.0, 0.05)], 520.0)
+    path = np.abs(path_errors(circle, c["t_s"], c["x_m"], c["y_m"]).cross_m)[late]
     assert 0.9 * m < e.max() < 1.1 * m
     assert np.sqrt(np.mean(path**2)) < 1.5 and path.max() < 4.0
     assert (c["v_cmd_mps"] != c["v_cmd_unsat_mps"]).mean() > 0.2  # it was held at the envelope

@@ -56,7 +56,8 @@ def test_the_point_ahead_on_a_line_is_where_the_circle_of_that_radius_meets_it()
     assert (foot.x_m, foot.y_m, foot.cross_m) == pytest.approx((300.0, 0.0, 30.0))
     px, py = path.point_ahead(300.0, 30.0, foot, 50.0)
     assert (px, py) == pytest.approx((300.0 + 40.0, 0.0), abs=1e-9)
-    assert path.point_ahead(300.0, 30.0, foot, 1e6) is None  # the path ends first
+    far = path.point_ahead(300.0, 30.0, foot, 1e5)  # beyond its end the path goes straight on
+    assert far == pytest.approx((300.0 + math.sqrt(1e10 - 900.0), 0.0), abs=1e-6)
 
 
 def test_wind_triangle_airspeed_and_crab_heading():

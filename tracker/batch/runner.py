@@ -103,7 +103,7 @@ def _fill(row: dict, job: Job, scn, res, out: Path | None) -> None:
     row["setup_s"] = s.setup_s
     cols = res.samples
     if cols is not None and cols["t_s"].size:
-        row["series"] = _series(cols, max(1, round(scn.tracker.fc_hz / SERIES_HZ)))
+        row["series"] = _series(cols, max(1, round(scn.tracker.fc_hz / SERIES_HZ)), scn)
         pos = np.hypot(cols["x_e_true_m"], cols["y_e_true_m"])
         row["chi0_m"] = float(pos[0])
         if s.law["name"] in PROP2_LAWS:  # the bound of Proposition 2 is the paper's law's
@@ -115,13 +115,13 @@ def _fill(row: dict, job: Job, scn, res, out: Path | None) -> None:
             shutil.rmtree(out, ignore_errors=True)
 
 
-def _series(cols: dict, step: int) -> list[list[float]]:
+def _series(cols: dict, step: int, scn) -> list[list[float]]:
     """[t, true position error, true path error] every ``step`` control samples."""
-    from tracker.sim.path_error import path_distance_m
+    from tracker.sim.path_error import path_errors
 
     pos = np.hypot(cols["x_e_true_m"], cols["y_e_true_m"])[::step]
-    x, y = cols["x_m"][::step], cols["y_m"][::step]
-    path = path_distance_m(x, y, cols["x_r_m"], cols["y_r_m"])
+    x, y, t = cols["x_m"][::step], cols["y_m"][::step], cols["t_s"][::step]
+    path = np.abs(path_errors(scn.mission(), t, x, y).cross_m)
     return [cols["t_s"][::step].tolist(), pos.tolist(), path.tolist()]
 
 

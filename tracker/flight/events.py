@@ -68,6 +68,21 @@ def log_analysis(mcap: McapLogger, a: Analysis, t_end_s: float, what: dict[str, 
             f"{what[sat.what]} for more than {SATURATION_HOLD_S:g} s: from t = "
             f"{sat.start_s:.2f} s to {sat.end_s:.2f} s ({sat.end_s - sat.start_s:.2f} s{until})",
         )
+    for p in a.marks:  # each leg entered, each waypoint passed, the path's end
+        what = "entered" if p.kind == "leg" else "reached" if p.kind == "end" else "passed"
+        if p.t_passed_s is None:
+            mcap.event(
+                t_end_s,
+                "warning",
+                f"{p.label}: not {what} (scheduled at t = {p.t_scheduled_s:.2f} s)",
+            )
+            continue
+        mcap.event(
+            p.t_passed_s,
+            "info",
+            f"{p.label} {what} at t = {p.t_passed_s:.2f} s (scheduled {p.t_scheduled_s:.2f} s: "
+            f"{p.error_s:+.2f} s)",
+        )
     tr = a.tracking
     if tr.verdict == LOST:
         mcap.event(tr.lost_at_s, "error", f"track lost: {tr.reason}")

@@ -176,6 +176,7 @@ def _judge(b: Built, scn: Scenario, f: _Flight, cols: dict) -> Analysis | None:
             lost_radius_m=scn.metrics.lost_radius_m,
             bank=f.bank.arrays() if f.bank else None,
             bank_limit_rad=b.bank_limit_rad,
+            mission=b.mission,
         )
         if f.mcap:
             log_analysis(f.mcap, a, float(cols["t_s"][-1]), saturation_names(b))

@@ -57,6 +57,7 @@ class RunSummary:
             "wall_time_s": self.wall_time_s,
             "setup_s": self.setup_s,
             "metrics": a.metrics.as_dict() if a else None,
+            "marks": [asdict(x) for x in a.marks] if a else [],
         }
         for name in ("law", "gains", "bandwidths_hz", "design", "trim", "log"):
             d[name] = getattr(self, name)

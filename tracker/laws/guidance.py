@@ -89,7 +89,7 @@ def speed_command(
     or V_r when ``on`` is False."""
     if not on:
         return envelope.clip(ref.v_mps), ref.v_mps
-    s_e = float(path.s_m[path.index_at(ref.t_s)]) - foot.s_m
+    s_e = float(path.s_at(ref.t_s)) - foot.s_m
     vg = ref.v_mps * math.cos(wrap_pi(foot.chi_rad - m.chi_rad)) + k_s_per_s * s_e
     v = airspeed_for(vg, m.chi_rad, m.wind_north_mps, m.wind_east_mps)
     return envelope.clip(v), v

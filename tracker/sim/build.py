@@ -13,10 +13,10 @@ from tracker.laws.base import Envelope, TrackingLaw
 from tracker.laws.design import Design, design_gains
 from tracker.laws.error import pose_from_error
 from tracker.laws.feasibility import reference_demand
-from tracker.laws.path import sample_path
 from tracker.messages import AircraftState, PoseMeasurement, TrackingError
 from tracker.navigation.sensors import split_seed
 from tracker.reference.generator import ReferenceGenerator
+from tracker.reference.mission import Mission, MissionGenerator
 from tracker.sim.loop import Aircraft, Guard, LoopConfig, Navigation
 from tracker.sim.nav_build import navigation_block
 from tracker.sim.plants import Plant, plant_factory
@@ -30,7 +30,7 @@ NOISE_SOURCES = ("gps", "heading", "jsbsim", "gps_velocity", "airspeed", "imu") 
 class Built:
     aircraft: Aircraft
     initial: AircraftState
-    generator: ReferenceGenerator
+    generator: ReferenceGenerator | MissionGenerator
     navigation: Navigation  # the sensors and the estimator the law sees the aircraft through
     loop: LoopConfig
     law: TrackingLaw
@@ -41,6 +41,7 @@ class Built:
     trim: dict | None
     guard: Guard
     bank_limit_rad: float | None = None  # the autopilot's; None: the aircraft has no bank
+    mission: Mission | None = None  # the reference's exact path, timing and marks
 
     def fly(self, n_ticks: int, observers=()):
         """Run the tracking loop on these parts."""
@@ -66,14 +67,14 @@ def build(scn: Scenario) -> Built:
     plant = plant_factory(scn)(scn, pose, v0_mps, rngs["jsbsim"])
     e = scn.tracker.envelope
     env = plant.envelope if e is None else Envelope(e.v_min_mps, e.v_max_mps)
-    design = _design(scn, gen, plant, env)
+    design = _design(scn, plant, env)
     law_spec = scn.tracker.law
     ctx = LawContext(
         design,
         env,
         plant.bandwidths_hz,
         scn.tracker.turn_rate_feedforward,
-        sample_path(_generator(scn), scn.duration_s),  # a fresh generator: the path ahead
+        scn.mission(),  # the path ahead, in closed form
         plant.bank_limit_rad,
     )
     entry = law_entry(law_spec.kind)
@@ -97,16 +98,21 @@ def build(scn: Scenario) -> Built:
         plant.trim,
         plant.guard,
         plant.bank_limit_rad,
+        scn.mission(),
     )
 
 
-def _generator(scn: Scenario) -> ReferenceGenerator:
+def _generator(scn: Scenario) -> ReferenceGenerator | MissionGenerator:
+    """Eq. (29)'s RK4 (or Euler, Heun) generator for ``segments``; a path's poses in closed
+    form (``tracker.reference.mission``)."""
     t = scn.trajectory
+    if t.segments is None:
+        return MissionGenerator(scn.mission(), t.fs_hz)
     psi0_rad = math.radians(t.start.psi_deg)
     return ReferenceGenerator(t.start.x_m, t.start.y_m, psi0_rad, scn.segments(), t.fs_hz, t.method)
 
 
-def _start(scn: Scenario, gen: ReferenceGenerator) -> tuple[PoseMeasurement, float]:
+def _start(scn: Scenario, gen) -> tuple[PoseMeasurement, float]:
     """The initial pose (the paper's tracking error to the reference start, eq. 8 inverted, or
     an absolute pose) and airspeed (the reference's V_r at t = 0 unless given)."""
     ref0 = gen.pose()
@@ -120,21 +126,22 @@ def _start(scn: Scenario, gen: ReferenceGenerator) -> tuple[PoseMeasurement, flo
     return pose, init.airspeed_mps or ref0.v_mps
 
 
-def _design(scn: Scenario, gen: ReferenceGenerator, plant: Plant, env: Envelope) -> Design:
+def _design(scn: Scenario, plant: Plant, env: Envelope) -> Design:
     """Gains (auto or given) and the feasibility of the reference, eqs. (26)-(28). A
     reference outside the envelope is a violation (reported, flown): V_c is clipped to it."""
     gains_spec = scn.tracker.gains
     bw = plant.bandwidths_hz
+    demand = reference_demand(scn.segments())
     return design_gains(
         bw[0],
         bw[1],
-        gen.u.v_r_range_mps[1],
+        demand.v_r_max_mps,
         kx=None if gains_spec == "auto" else gains_spec.k_x,
         ky=None if gains_spec == "auto" else gains_spec.k_y,
         fc_hz=scn.tracker.fc_hz,
         fs_hz=scn.trajectory.fs_hz,
         fraction=scn.tracker.design_fraction,
-        demand=reference_demand(gen.u.segments),
+        demand=demand,
         envelope_mps=(env.v_min_mps, env.v_max_mps),
         bank_limit_rad=plant.bank_limit_rad,
         wind_mps=math.hypot(scn.wind.north_mps, scn.wind.east_mps),

@@ -4,13 +4,14 @@ tracking verdict and the saturation episodes are in ``tracker.sim.verdict``)."""
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
 from tracker.messages import AircraftState, TrackerSample
+from tracker.reference.mission import Mission
 from tracker.sim.loop import Observer
-from tracker.sim.path_error import path_distance_m
+from tracker.sim.path_error import MarkPass, arrival_error_s, mark_passes, path_errors
 from tracker.sim.verdict import (
     SATURATION_HOLD_S,
     Episode,
@@ -107,9 +108,9 @@ class Metrics:
 
     t_settle_s: float
     rms_pos_err_m: float  # to the reference point (eq. 8)
-    rms_path_err_m: float  # to the reference path, whatever the timing (tracker.sim.path_error)
+    rms_path_err_m: float  # cross-track, to the exact path (tracker.sim.path_error)
     max_path_err_m: float
-    rms_along_err_m: float  # along the reference's direction psi_r: the schedule's share
+    rms_along_err_m: float  # arc length from the aircraft's foot to the scheduled point
     max_along_err_m: float  # of max |.|
     rms_xe_m: float
     rms_ye_m: float
@@ -131,6 +132,9 @@ class Metrics:
     # navigation: what the law was given against the truth (the estimate's error)
     rms_nav_pos_err_m: float = math.nan
     rms_nav_psi_err_rad: float = math.nan
+    # the time the aircraft passed the path's end minus the schedule's (NaN: no end, or not
+    # reached); each leg and waypoint in Analysis.marks
+    arrival_err_s: float = math.nan
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -143,6 +147,7 @@ class Analysis:
     metrics: Metrics
     tracking: Tracking
     saturations: list[Saturation]
+    marks: list[MarkPass] = field(default_factory=list)  # legs entered, waypoints passed
 
 
 def _wrap(a: np.ndarray) -> np.ndarray:
@@ -154,13 +159,14 @@ def _rms(a: np.ndarray) -> float:
     return float(np.sqrt(np.mean(a * a))) if a.size else math.nan
 
 
-def along_track_m(cols: dict[str, np.ndarray]) -> np.ndarray:
-    """The true position error along the reference's direction psi_r [m], positive with the
-    reference ahead: the lag or lead on the schedule, whatever the aircraft's heading or crab
-    (x_e of eq. 8 is along the aircraft's heading instead)."""
-    dx, dy = cols["x_r_m"] - cols["x_m"], cols["y_r_m"] - cols["y_m"]
-    psi = cols["psi_r_rad"]
-    return np.cos(psi) * dx + np.sin(psi) * dy
+def path_columns(cols: dict[str, np.ndarray], mission: Mission | None):
+    """(|cross-track| [m], along-track [m], mark passes) of the true positions against the
+    mission's exact path (``tracker.sim.path_error``); NaN columns without a mission."""
+    if mission is None:
+        nan = np.full(cols["t_s"].shape, math.nan)
+        return nan, nan, []
+    e = path_errors(mission, cols["t_s"], cols["x_m"], cols["y_m"])
+    return np.abs(e.cross_m), e.along_m, mark_passes(mission, cols["t_s"], e.s_foot_m)
 
 
 def control_activity(bank: dict[str, np.ndarray] | None, t_settle_s: float) -> tuple[float, float]:
@@ -203,6 +209,7 @@ def analyse(
     bank: dict[str, np.ndarray] | None = None,
     bank_limit_rad: float | None = None,
     hold_s: float = SATURATION_HOLD_S,
+    mission: Mission | None = None,
 ) -> Analysis:
     """Metrics, tracking verdict and saturation episodes of one flight.
 
@@ -211,12 +218,12 @@ def analyse(
     for an aircraft without a bank command (its bank fraction is NaN, it has no bank
     episodes). V_c is saturated when the envelope clipped eq. (22); the bank command when it
     is at its limit. Fractions count the samples with t >= t_settle_s; episodes held longer
-    than ``hold_s`` are reported over the whole flight."""
+    than ``hold_s`` are reported over the whole flight. The path metrics are against
+    ``mission``'s exact path (NaN without one)."""
     t = cols["t_s"]
     xe, ye, pe = cols["x_e_true_m"], cols["y_e_true_m"], cols["psi_e_true_rad"]
     pos = np.hypot(xe, ye)
-    path = path_distance_m(cols["x_m"], cols["y_m"], cols["x_r_m"], cols["y_r_m"])
-    along = along_track_m(cols)
+    path, along, marks = path_columns(cols, mission)
     w = t >= t_settle_s
     tr = tracking_verdict(t, pos, t_settle_s, converge_radius_m, lost_radius_m)
     vc_sat = cols["v_cmd_mps"] != cols["v_cmd_unsat_mps"]
@@ -248,5 +255,6 @@ def analyse(
             np.hypot(cols["x_meas_m"] - cols["x_m"], cols["y_meas_m"] - cols["y_m"])[w]
         ),
         rms_nav_psi_err_rad=_rms(_wrap(cols["psi_meas_rad"] - cols["psi_rad"])[w]),
+        arrival_err_s=arrival_error_s(mission, marks) if mission is not None else math.nan,
     )
-    return Analysis(m, tr, sats)
+    return Analysis(m, tr, sats, marks)

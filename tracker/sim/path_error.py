@@ -1,44 +1,95 @@
-"""Path error: how far the aircraft is from the reference PATH, whatever the timing.
+"""Path errors: how far the aircraft is from the reference PATH, and how late on it.
 
 The trajectory error (eq. 8) measures the distance to the reference POINT of the same
-instant; a path-following law argues that a fixed-wing aircraft in wind should follow the
-path instead, and lag or lead the schedule. The path is the polyline through the reference
-samples (at f_c: 5 m apart at 25 m/s, where a 500 m circle's chord is 6 mm inside the arc);
-the error of a position is its distance to the nearest segment of the polyline.
+instant; a path-following law follows the path instead and lags or leads the schedule. Against
+the mission's exact geometry (``tracker.reference.mission``: lines and arcs in closed form,
+a ``segments`` reference's own path drawn once), for each control sample:
+
+- cross-track: the signed distance to the foot of the perpendicular, positive right of the
+  path, searched within +-WINDOW_S of flight around the point scheduled at that instant (so
+  laps that overlap and paths that cross are not confused);
+- along-track: the arc length from the aircraft's foot to the scheduled point, s(t) -
+  s(foot), positive with the reference ahead (the aircraft late): no saturation on a circle;
+- the time each mark (a leg's start, a waypoint, the path's end) is passed: the first instant
+  the foot's arc length reaches the mark's (interpolated between samples: the aircraft
+  crosses the path's normal there), against the time the schedule reaches it.
+
+One vectorised pass over the samples per piece in the window (``PathGeometry.nearest_many``):
+O(N), no k-d tree.
 """
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
+from typing import NamedTuple
+
 import numpy as np
 
+from tracker.reference.mission import Mission
 
-def path_distance_m(
-    x_m: np.ndarray, y_m: np.ndarray, path_x_m: np.ndarray, path_y_m: np.ndarray
-) -> np.ndarray:
-    """Distance of each point (x, y) to the polyline (path_x, path_y) [m].
+WINDOW_S = 60.0  # as the path-following laws' default search window
 
-    Exact: a point q of a segment is at most half a segment from one of its ends, so its
-    distance to p is at least (p's distance to the nearest vertex) - (half the longest
-    segment). Only a segment with an end within that vertex distance plus the longest
-    segment can be nearer; those are found with a k-d tree and every one is searched."""
-    from scipy.spatial import cKDTree
 
-    px, py = np.asarray(path_x_m, float), np.asarray(path_y_m, float)
-    pts = np.column_stack([np.asarray(x_m, float), np.asarray(y_m, float)])
-    verts = np.column_stack([px, py])
-    if verts.shape[0] == 1:
-        return np.hypot(pts[:, 0] - px[0], pts[:, 1] - py[0])
-    seg = np.diff(verts, axis=0)
-    seg_len2 = np.einsum("ij,ij->i", seg, seg)
-    longest = float(np.sqrt(seg_len2.max()))
-    tree = cKDTree(verts)
-    d_vertex, _ = tree.query(pts)
-    out = np.empty(len(pts))
-    for i, (p, r) in enumerate(zip(pts, d_vertex + longest, strict=True)):
-        near = tree.query_ball_point(p, r)
-        idx = np.unique(np.clip(np.concatenate([near, np.asarray(near) - 1]), 0, len(seg) - 1))
-        a, s, l2 = verts[idx], seg[idx], seg_len2[idx]
-        f = np.where(l2 > 0, np.einsum("ij,ij->i", p - a, s) / np.where(l2 > 0, l2, 1), 0.0)
-        foot = a + np.clip(f, 0.0, 1.0)[:, None] * s
-        out[i] = float(np.sqrt(np.min(np.einsum("ij,ij->i", p - foot, p - foot))))
+class PathErrors(NamedTuple):
+    cross_m: np.ndarray  # signed, positive right of the path
+    along_m: np.ndarray  # s(t) - s(foot): positive with the reference ahead
+    s_foot_m: np.ndarray
+    s_ref_m: np.ndarray
+
+
+@dataclass(frozen=True)
+class MarkPass:
+    """When the aircraft passed a mark of the mission, against the schedule."""
+
+    label: str
+    kind: str  # "leg" | "waypoint" | "end"
+    s_m: float
+    t_scheduled_s: float
+    t_passed_s: float | None  # None: not reached in the flight
+    error_s: float | None  # t_passed - t_scheduled: positive late
+
+
+def path_errors(
+    mission: Mission, t_s: np.ndarray, x_m: np.ndarray, y_m: np.ndarray, window_s: float = WINDOW_S
+) -> PathErrors:
+    """Cross-track and along-track errors of the positions (x, y) at the times t (module
+    docstring)."""
+    t = np.asarray(t_s, float)
+    s_ref = np.asarray(mission.s_at(t), float).reshape(t.shape)
+    feet = mission.geometry.nearest_many(x_m, y_m, s_ref, mission.window_m(window_s))
+    return PathErrors(feet.cross_m, s_ref - feet.s_m, feet.s_m, s_ref)
+
+
+def mark_passes(mission: Mission, t_s: np.ndarray, s_foot_m: np.ndarray) -> list[MarkPass]:
+    """The time each mark was passed (module docstring): the first sample whose foot reached
+    the mark's arc length, interpolated linearly with the previous one."""
+    t, s = np.asarray(t_s, float), np.asarray(s_foot_m, float)
+    if t.size == 0:
+        return []
+    reached = np.maximum.accumulate(s)  # the farthest the foot has come by each sample
+    out = []
+    for m in mission.marks:
+        t_sched = float(mission.timing.t_at(m.s_m))
+        i = int(np.searchsorted(reached, m.s_m, side="left"))
+        if i >= t.size:
+            out.append(MarkPass(m.label, m.kind, m.s_m, t_sched, None, None))
+            continue
+        if i == 0:
+            t_pass = float(t[0])
+        else:
+            s0, s1 = reached[i - 1], reached[i]
+            f = (m.s_m - s0) / (s1 - s0) if s1 > s0 else 1.0
+            t_pass = float(t[i - 1] + f * (t[i] - t[i - 1]))
+        out.append(MarkPass(m.label, m.kind, m.s_m, t_sched, t_pass, t_pass - t_sched))
     return out
+
+
+def arrival_error_s(mission: Mission, passes: list[MarkPass]) -> float:
+    """The arrival-time error at the path's end [s]: NaN where the path has no end in the
+    flight (a ``segments`` reference, ``repeat: true``) or the aircraft did not reach it."""
+    end = mission.end_s_m
+    at_end = [p for p in passes if end is not None and abs(p.s_m - end) <= 1e-9 * max(1.0, end)]
+    if not at_end or at_end[-1].error_s is None:
+        return math.nan
+    return at_end[-1].error_s

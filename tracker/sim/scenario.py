@@ -25,6 +25,7 @@ from tracker.config import (
 from tracker.rates import Rates, integer_ratio
 from tracker.reference.generator import Segment
 from tracker.sim.dispersions import MonteCarloSpec
+from tracker.sim.mission_spec import TrajectorySpec
 from tracker.sim.nav_sections import NavigationSpec, merge_legacy_noise
 from tracker.sim.sections import (
     ALTITUDE_MAX_M,
@@ -37,7 +38,6 @@ from tracker.sim.sections import (
     MetricsSpec,
     OriginSpec,
     TrackerSpec,
-    TrajectorySpec,
     TurbulenceSpec,
     WindEstimateSpec,
     WindSpec,
@@ -131,6 +131,7 @@ class Scenario(Frozen):
                 f"({self.t_settle_s:g} s), from which the metrics are computed"
             )
         self._only_where_it_acts()
+        self.mission()  # a fillet that does not fit, a circuit that does not close
         return self
 
     def _sizes(self) -> None:
@@ -184,7 +185,12 @@ class Scenario(Frozen):
         return round(self.duration_s * self.sim_hz)
 
     def segments(self) -> list[Segment]:
-        return [s.segment() for s in self.trajectory.segments]
+        """The reference as eq. (29)'s segments (a path's: the pieces that fly it)."""
+        return self.trajectory.segment_list(self.duration_s)
+
+    def mission(self):
+        """The reference's path, timing and marks (``tracker.reference.mission``)."""
+        return self.trajectory.mission(self.duration_s)
 
     def to_yaml(self) -> str:
         return dump_yaml(self.model_dump(mode="json"), sort_keys=False)

@@ -1,7 +1,8 @@
 """The sections of a scenario file, each a frozen pydantic model (unknown keys are errors).
 
 Units are in the key names; degrees only where a key ends in ``_deg``. ``tracker.sim.scenario``
-assembles them and checks what spans sections (rates, which keys act on which aircraft).
+assembles them and checks what spans sections (rates, which keys act on which aircraft);
+the ``trajectory`` section is in ``tracker.sim.mission_spec``.
 """
 
 from __future__ import annotations
@@ -12,7 +13,6 @@ from typing import Literal
 from pydantic import Field, SerializeAsAny, model_validator
 
 from tracker.config import AIRSPEED_MAX_MPS, EnvelopeSpec, Frozen
-from tracker.reference.generator import Segment
 from tracker.sim.registry import law_entry
 
 # Who flies a JSBSim airframe's inner loops: ``python`` (the profile's PID loops, ours) or
@@ -73,24 +73,6 @@ class InitialSpec(Frozen):
         if (self.tracking_error is None) == (self.pose is None):
             raise ValueError("give exactly one of tracking_error or pose")
         return self
-
-
-class SegmentSpec(Frozen):
-    duration_s: float = Field(gt=0, le=MAX_DURATION_S)
-    v_r_mps: float = Field(gt=0, le=AIRSPEED_MAX_MPS)
-    omega_r_radps: float = Field(0.0, ge=-MAX_TURN_RATE_RADPS, le=MAX_TURN_RATE_RADPS)
-    v_r_end_mps: float | None = Field(None, gt=0, le=AIRSPEED_MAX_MPS)
-    omega_r_end_radps: float | None = Field(None, ge=-MAX_TURN_RATE_RADPS, le=MAX_TURN_RATE_RADPS)
-
-    def segment(self) -> Segment:
-        return Segment(**self.model_dump())
-
-
-class TrajectorySpec(Frozen):
-    method: Literal["euler", "heun", "rk4"] = "rk4"
-    fs_hz: float = Field(5.0, gt=0, le=MAX_RATE_HZ)
-    start: PoseSpec = PoseSpec()
-    segments: tuple[SegmentSpec, ...] = Field(min_length=1)
 
 
 class GainsSpec(Frozen):
