@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import math
 
+from tracker.log.path_record import path_metadata, scene_update
 from tracker.log.writer import McapLogger
 from tracker.sim.build import Built
 from tracker.sim.metrics import Analysis
@@ -18,6 +19,12 @@ def log_setup(mcap: McapLogger, scn: Scenario, b: Built) -> None:
     """The metadata records ``scenario`` and ``law``, and the design at t = 0."""
     mcap.metadata("scenario", {"yaml": scn.to_yaml(), "seed": str(scn.seed), "name": scn.name})
     mcap.metadata("law", {"name": b.law.name, "params": json.dumps(dict(b.law.params()))})
+    if b.mission is not None:
+        m = b.mission
+        x, y = m.polyline(m.drawn_to_m(scn.duration_s))
+        labels = m.mark_points()
+        scene = scene_update(x, y, -scn.altitude_m, labels)
+        mcap.reference_path(scene, path_metadata(m.kind, x, y, labels))
     d = b.design
     for v in d.violations:
         mcap.event(0.0, "warning", f"design: {v}")

@@ -14,6 +14,7 @@ from foxglove_schemas_protobuf.Log_pb2 import Log
 from google.protobuf import descriptor_pb2
 
 from tracker.errors import UserError
+from tracker.log.path_record import read_reference_path
 from tracker.log.scan import LogScan, LogScanError
 from tracker.log.schema import STATE_FIELDS, TRACKER_FIELDS, AircraftStateMsg, TrackerSampleMsg
 
@@ -28,6 +29,8 @@ class RunLog:
     state: dict[str, np.ndarray]
     events: list[tuple[float, str, str]] = field(default_factory=list)  # (t_s, level, text)
     scenario_yaml: str = ""
+    # the planned path (x [m], y [m], [(label, x, y)]) of /reference/path, None without one
+    reference_path: tuple | None = None
     truncated: bool = False  # the file ends before its data section does (a killed run)
     skipped: list[str] = field(default_factory=list)  # what could not be read, one phrase each
 
@@ -90,6 +93,7 @@ def read_log(path: Path, label: str | None = None) -> RunLog:
         state=_cols(rows["/aircraft/state"], STATE_FIELDS),
         events=events,
         scenario_yaml=scan.metadata.get("scenario", {}).get("yaml", ""),
+        reference_path=read_reference_path(scan.metadata.get("reference_path")),
         truncated=scan.cut,
         skipped=skipped,
     )

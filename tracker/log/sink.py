@@ -33,6 +33,7 @@ from typing import BinaryIO
 from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
 from foxglove_schemas_protobuf.Log_pb2 import Log
 from foxglove_schemas_protobuf.PoseInFrame_pb2 import PoseInFrame
+from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 
 from tracker.angles import quat_from_euler
 from tracker.log.schema import AircraftStateMsg, NavigationSampleMsg, TrackerSampleMsg
@@ -56,6 +57,7 @@ TOPICS: dict[str, type] = {
     "/tf": FrameTransform,
     "/events": Log,
     "/navigation": NavigationSampleMsg,  # appended: the topic index of every other stays
+    "/reference/path": SceneUpdate,  # once at t = 0: the planned path (tracker.log.path_record)
 }
 TOPIC_INDEX = {topic: i for i, topic in enumerate(TOPICS)}
 

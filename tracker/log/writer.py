@@ -8,6 +8,7 @@ Topics (log_time = sim time in ns from 0):
   /tf                foxglove.FrameTransform       world(ENU)->ned once, ned->aircraft at pose_hz
   /events            foxglove.Log                  warnings and errors
   /navigation        uavtrack.NavigationSample     every control sample: estimate, truth, std
+  /reference/path    foxglove.SceneUpdate          once at t = 0: the planned path, labelled
 Metadata "scenario": the resolved scenario YAML and the seed.
 Frames: "ned" is x north, y east, z down in metres from the scenario origin (the paper's
 eqs. 1-2 plus down); "world" is ENU (z up) for viewers.
@@ -212,6 +213,11 @@ class McapLogger(Observer):
             return
         payload = json.dumps({"name": name, "data": data}).encode()
         self._buf += frame(KIND_METADATA, 0, 0, payload)
+
+    def reference_path(self, scene: bytes, meta: dict[str, str]) -> None:
+        """The planned path, once (``tracker.log.path_record``)."""
+        self.metadata("reference_path", meta)
+        self._put(frame(KIND_PROTOBUF, TOPIC_INDEX["/reference/path"], 0, scene))
 
     def event(self, t_s: float, level: str, message: str, name: str = "uavtrack") -> None:
         t_ns = round(t_s * NS_PER_S)

@@ -18,12 +18,15 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 from tracker.messages import ReferencePose
 from tracker.reference.geometry import PathGeometry, PathPoint
 from tracker.reference.timing import SegmentTiming, SpeedProfile
 
 CLOSE_M = 1e-6  # a circuit closes when its end is this near its start (and on its course)
 CLOSE_RAD = 1e-9
+MAX_DRAWN = 20_000  # points of the drawn path (log, replay)
 MARGIN_S = 120.0  # the path is drawn this far beyond the flight (look-ahead at the end)
 
 
@@ -44,6 +47,7 @@ class Mission:
     kind: str  # "path" | "waypoints" | "segments"
     end_s_m: float | None  # where the path ends (None: it does not, in this flight)
     waypoints: tuple[tuple[float, float], ...] = ()
+    lap_m: float | None = None  # a circuit's length, where the path repeats one
 
     @property
     def length_m(self) -> float:
@@ -74,6 +78,36 @@ class Mission:
 
     def point_ahead(self, x_m: float, y_m: float, foot: PathPoint, dist_m: float):
         return self.geometry.point_ahead(x_m, y_m, foot, dist_m)
+
+    def drawn_to_m(self, duration_s: float) -> float:
+        """How much of the path a flight of ``duration_s`` plans: to its end or to where the
+        schedule gets, one circuit of a repeated one."""
+        s = float(self.timing.s_at(duration_s))
+        for cap in (self.end_s_m, self.lap_m):
+            if cap is not None:
+                s = min(s, cap)
+        return max(s, 1e-9)
+
+    def polyline(self, s_end_m: float, step_m: float = 5.0, turn_rad: float = 0.02):
+        """(x, y) points of the path from s = 0 to ``s_end_m`` for drawing: every ``step_m``
+        and at most ``turn_rad`` of turn apart, at most MAX_DRAWN points."""
+        k = float(np.abs(self.geometry.kappa_1pm).max())
+        step = min(step_m, turn_rad / k) if k > 0 else step_m
+        n = min(MAX_DRAWN - 1, max(1, math.ceil(s_end_m / step)))
+        x, y, _ = self.geometry.poses_at(np.linspace(0.0, s_end_m, n + 1))
+        return x, y
+
+    def mark_points(self) -> list[tuple[str, float, float]]:
+        """(label, x, y) of the waypoints (or, without, of the marks of the first circuit)."""
+        if self.waypoints:
+            return [(f"WP{i + 1}", float(p[0]), float(p[1])) for i, p in enumerate(self.waypoints)]
+        cap = self.lap_m if self.lap_m is not None else math.inf
+        out = []
+        for m in self.marks:
+            if m.s_m < cap - 1e-9 or m.kind == "end":
+                x, y, _, _ = self.geometry.pose_at(m.s_m)
+                out.append((m.label, x, y))
+        return out
 
 
 def _closed(g: PathGeometry, x0: float, y0: float, chi0: float) -> bool:
@@ -130,7 +164,7 @@ def build_mission(
     end = None if repeat is True else geo.length_m
     if end is not None and kind != "waypoints":  # there the last waypoint is the end
         marks.append(Mark("end of the path", end, "end"))
-    return Mission(geo, speed, tuple(marks), kind, end, waypoints)
+    return Mission(geo, speed, tuple(marks), kind, end, waypoints, lap.length_m)
 
 
 def _piece_marks(pieces: Sequence[tuple[float, float, str]]) -> list[Mark]:

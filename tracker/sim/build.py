@@ -13,6 +13,11 @@ from tracker.laws.base import Envelope, TrackingLaw
 from tracker.laws.design import Design, design_gains
 from tracker.laws.error import pose_from_error
 from tracker.laws.feasibility import reference_demand
+from tracker.laws.mission_feasibility import (
+    arrival_speed_problem,
+    gust_sigma_mps,
+    mission_violations,
+)
 from tracker.messages import AircraftState, PoseMeasurement, TrackingError
 from tracker.navigation.sensors import split_seed
 from tracker.reference.generator import ReferenceGenerator
@@ -21,7 +26,7 @@ from tracker.sim.loop import Aircraft, Guard, LoopConfig, Navigation
 from tracker.sim.nav_build import navigation_block
 from tracker.sim.plants import Plant, plant_factory
 from tracker.sim.registry import LawContext, law_entry
-from tracker.sim.scenario import Scenario
+from tracker.sim.scenario import Scenario, ScenarioError
 
 NOISE_SOURCES = ("gps", "heading", "jsbsim", "gps_velocity", "airspeed", "imu")  # append only
 
@@ -68,6 +73,7 @@ def build(scn: Scenario) -> Built:
     e = scn.tracker.envelope
     env = plant.envelope if e is None else Envelope(e.v_min_mps, e.v_max_mps)
     design = _design(scn, plant, env)
+    _check_mission(scn, plant, env, design)
     law_spec = scn.tracker.law
     ctx = LawContext(
         design,
@@ -147,6 +153,21 @@ def _design(scn: Scenario, plant: Plant, env: Envelope) -> Design:
         wind_mps=math.hypot(scn.wind.north_mps, scn.wind.east_mps),
         ends=plant.bandwidth_ends,
     )
+
+
+def _check_mission(scn: Scenario, plant: Plant, env: Envelope, design: Design) -> None:
+    """A path's arcs against the bank and the turn radius (reported among the violations);
+    an arrival time whose V_r the envelope cannot fly (refused: ScenarioError)."""
+    wind = math.hypot(scn.wind.north_mps, scn.wind.east_mps)
+    m, speed = scn.mission(), scn.trajectory.speed
+    if speed is not None and speed.arrive_at_s is not None:
+        v_r = float(m.timing.v_at_s(0.0))
+        why = arrival_speed_problem(v_r, speed.arrive_at_s, (env.v_min_mps, env.v_max_mps), wind)
+        if why is not None:
+            raise ScenarioError(why)
+    gust = gust_sigma_mps(scn.turbulence.severity, scn.turbulence.wind_at_20ft_mps)
+    envelope = (env.v_min_mps, env.v_max_mps)
+    design.violations.extend(mission_violations(m, plant.bank_limit_rad, envelope, wind, gust))
 
 
 def _navigation(scn: Scenario, rngs: dict, aircraft: Aircraft) -> Navigation:

@@ -21,6 +21,8 @@ import numpy as np
 from tracker.errors import UserError
 from tracker.log.runlog import RunLog, read_log
 from tracker.outputs import check_out_file
+from tracker.viz.planned import enu as _enu
+from tracker.viz.planned import send_planned
 from tracker.viz.rrd_out import refuse_a_log, save, writing
 
 TIMELINE = "sim_time"
@@ -82,10 +84,6 @@ PALETTE = (
 COMPARE_FILE = "compare.json"  # marks a folder of ``uavtrack-sim compare``
 
 
-def _enu(x_n: np.ndarray, y_e: np.ndarray, h: np.ndarray) -> np.ndarray:
-    return np.column_stack([y_e, x_n, h])
-
-
 def _quat_enu(phi, theta, psi) -> np.ndarray:
     """Body attitude (x fwd, y right, z down) expressed in ENU, as (x, y, z, w) quaternions."""
     from tracker.angles import quat_from_euler
@@ -111,6 +109,8 @@ def send_run(rec, run: RunLog, altitude_fallback_m: float = 300.0, color=PALETTE
     )
     base = f"/world/{run.label}"
     _send_reference(rec, base, t, h_ref)
+    if run.reference_path is not None:
+        send_planned(rec, base, run.reference_path, float(h_ref[0]) if h_ref.size else 300.0)
     if st["t_s"].size:
         _send_aircraft(rec, base, st, color)
     _send_series(rec, f"/plots/{run.label}", run.label, t, st)
