@@ -1,5 +1,6 @@
-# A racetrack in wind for `uavtrack-sim compare`: 1080 m straights joined by 180-degree turns
-# of 270 m radius (V_r = 27 m/s, omega_r = 0.1 rad/s: bank atan(V_r omega_r / g) = 15.4 deg),
+# A racetrack in wind for `uavtrack-sim compare`, written as a path: 1080 m straights joined by
+# 180-degree turns of 270 m radius flown at V_r = 27 m/s (omega_r = V_r / R = 0.1 rad/s: bank
+# atan(V_r omega_r / g) = 15.4 deg; 23 deg at the largest ground speed V_r + |W| + 2 sigma),
 # 3.5 laps in 500 s, in a steady 5 m/s wind from the south-west with light Milspec Dryden
 # turbulence (severity 3 switches it on below 1000 ft; sigma = 0.1 x 7.7 m/s, the 15 kt
 # wind at 20 ft of MIL-F-8785C's light turbulence) and the paper's sensor noise. V_r +- |W|
@@ -14,24 +15,15 @@ seed: 19
 initial:
   tracking_error: {x_e_m: 20.0, y_e_m: 20.0, psi_e_rad: 0.1}
 trajectory:
-  method: rk4
   fs_hz: 5
   start: {x_m: 0.0, y_m: 0.0, psi_deg: 0.0}
-  segments:  # straight 40 s, turn pi / 0.1 s, seven times (the last values are held)
-    - {duration_s: 40.0, v_r_mps: 27.0, omega_r_radps: 0.0}
-    - {duration_s: 31.41592653589793, v_r_mps: 27.0, omega_r_radps: 0.1}
-    - {duration_s: 40.0, v_r_mps: 27.0, omega_r_radps: 0.0}
-    - {duration_s: 31.41592653589793, v_r_mps: 27.0, omega_r_radps: 0.1}
-    - {duration_s: 40.0, v_r_mps: 27.0, omega_r_radps: 0.0}
-    - {duration_s: 31.41592653589793, v_r_mps: 27.0, omega_r_radps: 0.1}
-    - {duration_s: 40.0, v_r_mps: 27.0, omega_r_radps: 0.0}
-    - {duration_s: 31.41592653589793, v_r_mps: 27.0, omega_r_radps: 0.1}
-    - {duration_s: 40.0, v_r_mps: 27.0, omega_r_radps: 0.0}
-    - {duration_s: 31.41592653589793, v_r_mps: 27.0, omega_r_radps: 0.1}
-    - {duration_s: 40.0, v_r_mps: 27.0, omega_r_radps: 0.0}
-    - {duration_s: 31.41592653589793, v_r_mps: 27.0, omega_r_radps: 0.1}
-    - {duration_s: 40.0, v_r_mps: 27.0, omega_r_radps: 0.0}
-    - {duration_s: 31.41592653589793, v_r_mps: 27.0, omega_r_radps: 0.1}
+  path:  # a closed circuit, flown until duration_s: 40 s straights, pi / 0.1 s turns
+    - {line: {length_m: 1080}}
+    - {arc: {radius_m: 270, angle_deg: 180}}
+    - {line: {length_m: 1080}}
+    - {arc: {radius_m: 270, angle_deg: 180}}
+  repeat: true
+  speed: {v_r_mps: 27}
 tracker: {gains: auto, fc_hz: 5, turn_rate_feedforward: true}
 navigation: {gps: {sigma_x_m: 3.0, sigma_y_m: 3.0}, heading: {sigma_rad: 0.1}}
 wind: {north_mps: 3.5355339059327378, east_mps: 3.5355339059327378}

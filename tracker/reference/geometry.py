@@ -26,7 +26,7 @@ import numpy as np
 
 MAX_PIECE_TURN_RAD = 0.5 * math.pi
 FAR_M = 1.0e7  # the straight extensions before the start and beyond the end
-TIE_BREAK = 1.0e-3  # m of distance per m of arc length from the hint: at a crossing, the nearer
+TIE_BREAK = 1.0e-2  # m of distance per m of arc length from the hint: where branches meet
 
 
 class PathPoint(NamedTuple):
