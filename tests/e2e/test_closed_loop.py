@@ -18,6 +18,7 @@ import yaml
 from foxglove_schemas_protobuf.Log_pb2 import Log
 
 from tests.helpers.paths import ROOT, SCENARIOS
+from tracker.sim.scenario import load_scenario
 from tests.helpers.scenarios import wind_offset_bound_m
 from tracker.cli.main import main
 from tracker.laws.base import Envelope
@@ -52,7 +53,7 @@ def test_every_shipped_scenario_runs_end_to_end(tmp_path, scenario):
     m = s["metrics"]
     # bounded (Prop. 1), plus the crab and speed offsets a steady wind costs the paper's law
     w = s["resolved_scenario"]["wind"]
-    v_r = min(seg["v_r_mps"] for seg in s["resolved_scenario"]["trajectory"]["segments"])
+    v_r = min(seg.v_r_mps for seg in load_scenario(scenario).segments())  # a path's too
     g = s["gains"]
     extra = wind_offset_bound_m(math.hypot(w["north_mps"], w["east_mps"]), v_r, g["k_x"], g["k_y"])
     # and what is left at t_settle of the initial error by Prop. 2's rate k = min(k_x, k_y V_r)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from tracker.reference.generator import Segment
-from tracker.reference.geometry import PathGeometry
+from tracker.reference.geometry import TIE_BREAK, PathGeometry
 from tracker.reference.mission import build_mission, segments_mission
 from tracker.reference.timing import SpeedProfile
 from tracker.sim.path_error import arrival_error_s, mark_passes, path_errors
@@ -83,13 +83,20 @@ def test_overlapping_laps_are_told_apart_by_the_schedule():
         assert e.s_foot_m == pytest.approx([n * lap + 400.0])
 
 
-def _brute(g: PathGeometry, px, py):
+def _brute(g: PathGeometry, px, py, hint):
+    """The distance to the densely sampled point of least distance + TIE_BREAK |s - hint|."""
     s = np.arange(0.0, g.length_m, 0.02)
     x, y, _ = g.poses_at(s)
-    return np.array([np.hypot(x - a, y - b).min() for a, b in zip(px, py, strict=True)])
+    out = []
+    for a, b, h in zip(px, py, hint, strict=True):
+        d = np.hypot(x - a, y - b)
+        out.append(d[np.argmin(d + TIE_BREAK * np.abs(s - h))])
+    return np.array(out)
 
 
 def test_it_matches_a_dense_brute_force_on_a_random_path_of_lines_and_arcs():
+    """The whole path searched: the least distance, ties (branches that meet) going to the
+    point nearer the hint by TIE_BREAK per metre."""
     rng = np.random.default_rng(7)
     pieces = [
         (float(rng.uniform(20, 200)), float(rng.choice([0.0, 1.0]) * rng.uniform(-0.02, 0.02)))
@@ -101,4 +108,4 @@ def test_it_matches_a_dense_brute_force_on_a_random_path_of_lines_and_arcs():
     off = rng.uniform(-15, 15, s.size)  # within the smallest radius: the foot is unique
     px, py = x - off * np.sin(chi), y + off * np.cos(chi)
     feet = g.nearest_many(px, py, s, window_m=1e5)
-    assert np.abs(feet.cross_m) == pytest.approx(_brute(g, px, py), abs=1e-3)
+    assert np.abs(feet.cross_m) == pytest.approx(_brute(g, px, py, s), abs=1e-3)
