@@ -18,7 +18,6 @@ import yaml
 from foxglove_schemas_protobuf.Log_pb2 import Log
 
 from tests.helpers.paths import ROOT, SCENARIOS
-from tracker.sim.scenario import load_scenario
 from tests.helpers.scenarios import wind_offset_bound_m
 from tracker.cli.main import main
 from tracker.laws.base import Envelope
@@ -27,6 +26,7 @@ from tracker.log.reader import columns, iter_messages, metadata, raw_payloads
 from tracker.log.schema import TRACKER_FIELDS
 from tracker.messages import ReferencePose, TrackingError
 from tracker.reference.generator import analytic_circle
+from tracker.sim.scenario import load_scenario
 from tracker.units import G_MPS2
 
 pytestmark = pytest.mark.jsbsim
