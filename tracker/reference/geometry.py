@@ -131,19 +131,31 @@ class PathGeometry:
             chi0 + k * u,
         )
 
+    @property
+    def _derived(self) -> tuple[np.ndarray, ...]:
+        """Per piece, once: cos and sin of chi0, the centre (the start for a line), the sign
+        and inverse of the curvature (0 for a line), the course at mid-piece."""
+        d = self.__dict__.get("_derived_arrays")
+        if d is None:
+            k, chi0 = self.kappa_1pm, self.chi0_rad
+            c, s = np.cos(chi0), np.sin(chi0)
+            inv = np.divide(1.0, k, out=np.zeros_like(k), where=k != 0.0)
+            d = (c, s, self.x0_m - s * inv, self.y0_m + c * inv, np.sign(k), inv)
+            d += (chi0 + 0.5 * k * self.len_m,)
+            self.__dict__["_derived_arrays"] = d
+        return d
+
     def _foot_on(self, i: np.ndarray, px: np.ndarray, py: np.ndarray) -> np.ndarray:
-        """The arc length into piece i of the point nearest (px, py) on it."""
-        k, chi0, length = self.kappa_1pm[i], self.chi0_rad[i], self.len_m[i]
-        x0, y0 = self.x0_m[i], self.y0_m[i]
-        u_line = (px - x0) * np.cos(chi0) + (py - y0) * np.sin(chi0)
-        arc = k != 0.0
-        ks = np.where(arc, k, 1.0)
-        cx, cy = x0 - np.sin(chi0) / ks, y0 + np.cos(chi0) / ks  # the centre
-        sg = np.sign(ks)
-        chi_p = np.arctan2(sg * (px - cx), -sg * (py - cy))  # the course where p is abeam
-        mid = chi0 + 0.5 * k * length
-        u_arc = 0.5 * length + np.remainder(chi_p - mid + math.pi, 2 * math.pi) / ks - math.pi / ks
-        return np.clip(np.where(arc, u_arc, u_line), 0.0, length)
+        """The arc length into piece i of the point nearest (px, py) on it: the projection on
+        a line; on an arc, the turn from mid-piece to where p is abeam, over the curvature."""
+        c, s, cx, cy, sg, inv, mid = (a[i] for a in self._derived)
+        length = self.len_m[i]
+        dx, dy = px - cx, py - cy
+        u_line = dx * c + dy * s
+        chi_p = np.arctan2(sg * dx, -sg * dy)  # the course where p is abeam (arcs)
+        turn = np.remainder(chi_p - mid + math.pi, 2 * math.pi) - math.pi
+        u = np.where(sg == 0.0, u_line, 0.5 * length + turn * inv)
+        return np.clip(u, 0.0, length)
 
     def nearest_many(self, x_m, y_m, s_hint_m, window_m: float) -> Feet:
         """The feet of the positions (x, y), each searched on the pieces within +-window_m of

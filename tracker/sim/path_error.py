@@ -68,10 +68,11 @@ def mark_passes(mission: Mission, t_s: np.ndarray, s_foot_m: np.ndarray) -> list
     if t.size == 0:
         return []
     reached = np.maximum.accumulate(s)  # the farthest the foot has come by each sample
+    s_marks = np.array([m.s_m for m in mission.marks], float)
+    t_marks = np.atleast_1d(mission.timing.t_at(s_marks)).tolist()
+    idx = np.searchsorted(reached, s_marks, side="left").tolist()
     out = []
-    for m in mission.marks:
-        t_sched = float(mission.timing.t_at(m.s_m))
-        i = int(np.searchsorted(reached, m.s_m, side="left"))
+    for m, t_sched, i in zip(mission.marks, t_marks, idx, strict=True):
         if i >= t.size:
             out.append(MarkPass(m.label, m.kind, m.s_m, t_sched, None, None))
             continue
