@@ -27,7 +27,7 @@ from pathlib import Path
 
 from aircraft import DEFAULT_AIRCRAFT
 from tracker import peak_rss
-from tracker.bench import bounded, nav_cost, path_cost
+from tracker.bench import bounded, nav_cost, path_cost, path_cost
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIO = ROOT / "scenarios" / "low2010_auto.yaml"
@@ -186,7 +186,7 @@ def bench(seconds: float = 500.0, repeats: int = 7, long_run: bool = False) -> d
         "ratio_b_over_a": ratio(b),
         "ratio_c_over_a": ratio(c),
         "ratio_b_over_a_autopilot_fast": ratio(b_fast),
-        **nav_cost.ratios(b_ekf, b, a),
+        **(nav_cost.ratios(b_ekf, b, a) | path_cost.result()),
         "ratio_b_over_a_paired_median": paired(b),
         "ratio_c_over_a_paired_median": paired(c),
         "mcap_bytes_per_sim_s": med(bytes_per_s),  # the same every repeat (same seed)
@@ -244,7 +244,7 @@ def print_report(res: dict) -> None:
             f"b/a, autopilot at {FAST_AUTOPILOT_HZ:g} Hz",
             f"{res['ratio_b_over_a_autopilot_fast']:.3f}",
         ),
-        *nav_cost.rows(res),
+        *(nav_cost.rows(res) + path_cost.rows(res)),
         ("MCAP bytes per simulated s", f"{res['mcap_bytes_per_sim_s']:,.0f}"),
         ("peak RSS (this process)", f"{res['peak_rss_mb_this_process']:.0f} MB"),
         ("process start -> first step", f"{res['start_to_first_step_s']:.2f} s"),

@@ -45,6 +45,10 @@ def path_metrics_s_per_1000s(repeats: int = 5) -> dict[str, float]:
     return out
 
 
+def result() -> dict[str, dict[str, float]]:
+    return {"path_metrics_s_per_1000s": path_metrics_s_per_1000s()}
+
+
 def rows(res: dict) -> list[tuple[str, str]]:
     """The report's line."""
     cost = res.get("path_metrics_s_per_1000s", {})
