@@ -27,7 +27,7 @@ from pathlib import Path
 
 from aircraft import DEFAULT_AIRCRAFT
 from tracker import peak_rss
-from tracker.bench import bounded, nav_cost, path_cost, path_cost
+from tracker.bench import bounded, nav_cost, path_cost
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIO = ROOT / "scenarios" / "low2010_auto.yaml"
@@ -192,7 +192,6 @@ def bench(seconds: float = 500.0, repeats: int = 7, long_run: bool = False) -> d
         "mcap_bytes_per_sim_s": med(bytes_per_s),  # the same every repeat (same seed)
         "peak_rss_mb_this_process": _mb(peak_rss.peak_rss_kb()),
         "start_to_first_step_s": _first_step_s(),
-        "path_metrics_s_per_1000s": path_cost.path_metrics_s_per_1000s(),
     }
     for seconds_run in (500, 5000) if long_run else (500,):
         wall, peaks = _end_to_end_s(float(seconds_run))
@@ -248,7 +247,6 @@ def print_report(res: dict) -> None:
         ("MCAP bytes per simulated s", f"{res['mcap_bytes_per_sim_s']:,.0f}"),
         ("peak RSS (this process)", f"{res['peak_rss_mb_this_process']:.0f} MB"),
         ("process start -> first step", f"{res['start_to_first_step_s']:.2f} s"),
-        *path_cost.rows(res),
         ("machine: 5M-step Python loop", f"{res['python_loop_5M_s']:.2f} s"),
     ]
     for seconds_run in (500, 5000):
