@@ -139,7 +139,7 @@ def build_mission(
     kept."""
     x0, y0, chi0 = start
     lap = PathGeometry.from_pieces(x0, y0, chi0, [(p[0], p[1]) for p in pieces])
-    if repeat is not False and repeat != 1 and not _closed(lap, x0, y0, chi0):
+    if (repeat is True or repeat > 1) and not _closed(lap, x0, y0, chi0):
         x, y, chi, _ = lap.pose_at(lap.length_m)
         raise ValueError(
             f"trajectory.repeat: the path does not close: it ends at ({x:.6g}, {y:.6g}) m on "

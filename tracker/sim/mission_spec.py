@@ -134,7 +134,10 @@ class TrajectorySpec(Frozen):
         if len(forms) != 1:
             raise ValueError("give exactly one of segments, path or waypoints")
         if self.segments is not None:
-            for key, off in (("speed", self.speed is None), ("repeat", self.repeat == 1)):
+            for key, off in (
+                ("speed", self.speed is None),
+                ("repeat", self.repeat is not True and self.repeat == 1),
+            ):
                 if not off:
                     raise ValueError(f"{key}: applies to a path or waypoints, not to segments")
         elif self.speed is None:
