@@ -6,6 +6,7 @@
 # wind at 20 ft of MIL-F-8785C's light turbulence) and the paper's sensor noise. V_r +- |W|
 # = 22-32 m/s stays inside the 20-35 m/s envelope. The wind acts on every leg: head, tail
 # and cross components on the straights, all of them in turn through each 180-degree turn.
+# Its own law (`uavtrack-sim run`) is the ground-frame low2010_wind; `compare` flies each law.
 #   uavtrack-sim compare scenarios/compare_racetrack_wind.yaml --runs 10 --out runs/compare_racetrack_wind
 name: compare_racetrack_wind
 description: Racetrack (straights and 180-degree turns) in 5 m/s wind with light turbulence
@@ -24,7 +25,7 @@ trajectory:
     - {arc: {radius_m: 270, angle_deg: 180}}
   repeat: true
   speed: {v_r_mps: 27}
-tracker: {gains: auto, fc_hz: 5, turn_rate_feedforward: true}
+tracker: {law: low2010_wind, gains: auto, fc_hz: 5, turn_rate_feedforward: true}
 navigation: {gps: {sigma_x_m: 3.0, sigma_y_m: 3.0}, heading: {sigma_rad: 0.1}}
 wind: {north_mps: 3.5355339059327378, east_mps: 3.5355339059327378}
 turbulence: {severity: 3, wind_at_20ft_mps: 7.7}

@@ -32,11 +32,12 @@ def test_points_off_the_papers_circle_are_their_radial_distance_from_it_inside_p
 
 
 def test_the_along_track_error_is_the_arc_length_lag_with_no_saturation_on_a_circle():
-    """An aircraft on the circle lagging the schedule by 700 m of arc (R sin(ds/R) = 322 m
-    is what a projection on psi_r would read) over many laps."""
+    """An aircraft on the circle falling behind the schedule over many laps, to 2400 m of arc
+    (beyond the search window: followed from foot to foot), where a projection on psi_r reads
+    R sin(lag / R)."""
     m = circle()
     t = np.linspace(100.0, 1400.0, 2000)
-    lag = np.linspace(0.0, 1400.0, t.size)
+    lag = np.linspace(0.0, 2400.0, t.size)
     gamma = -math.pi / 2 + (V * t - lag) / R
     e = path_errors(m, t, R * np.cos(gamma), R + R * np.sin(gamma))
     assert e.along_m == pytest.approx(lag, abs=1e-6)

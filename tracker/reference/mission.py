@@ -80,9 +80,9 @@ class Mission:
         return self.geometry.point_ahead(x_m, y_m, foot, dist_m)
 
     def drawn_to_m(self, duration_s: float) -> float:
-        """How much of the path a flight of ``duration_s`` plans: to its end or to where the
-        schedule gets, one circuit of a repeated one."""
-        s = float(self.timing.s_at(duration_s))
+        """How much of the path a flight of ``duration_s`` plans: all of a path that ends,
+        one circuit of a repeated one, or as far as the schedule gets (``segments``)."""
+        s = float(self.timing.s_at(duration_s)) if self.end_s_m is None else self.end_s_m
         for cap in (self.end_s_m, self.lap_m):
             if cap is not None:
                 s = min(s, cap)

@@ -9,7 +9,7 @@ import functools
 import math
 from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, StrictBool, StrictInt, model_validator
 
 from tracker.config import AIRSPEED_MAX_MPS, Frozen
 from tracker.reference.generator import Segment
@@ -124,7 +124,8 @@ class TrajectorySpec(Frozen):
     segments: tuple[SegmentSpec, ...] | None = Field(None, min_length=1)
     path: tuple[PieceSpec, ...] | None = Field(None, min_length=1, max_length=10_000)
     waypoints: WaypointsSpec | None = None
-    repeat: Literal[True] | Annotated[int, Field(ge=1, le=MAX_REPEAT)] = 1  # laps; true: all
+    # laps, or true: until duration_s (strict: YAML's 1 and true are not the same)
+    repeat: StrictBool | Annotated[StrictInt, Field(ge=1, le=MAX_REPEAT)] = 1
 
     speed: SpeedSpec | None = None
 
@@ -142,6 +143,8 @@ class TrajectorySpec(Frozen):
                     raise ValueError(f"{key}: applies to a path or waypoints, not to segments")
         elif self.speed is None:
             raise ValueError(f"speed: a {forms[0]} needs one ({{v_r_mps: 25}}, ...)")
+        if self.repeat is False:
+            raise ValueError("repeat: a number of laps, or true (until duration_s)")
         if self.waypoints is not None and self.start != PoseSpec():
             raise ValueError("start: a waypoints path starts at its first point")
         return self

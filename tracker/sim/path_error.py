@@ -7,7 +7,8 @@ a ``segments`` reference's own path drawn once), for each control sample:
 
 - cross-track: the signed distance to the foot of the perpendicular, positive right of the
   path, searched within +-WINDOW_S of flight around the point scheduled at that instant (so
-  laps that overlap and paths that cross are not confused);
+  laps that overlap and paths that cross are not confused); an aircraft that has fallen
+  farther behind (or run ahead) than half of it is followed by its lag the sample before;
 - along-track: the arc length from the aircraft's foot to the scheduled point, s(t) -
   s(foot), positive with the reference ahead (the aircraft late): no saturation on a circle;
 - the time each mark (a leg's start, a waypoint, the path's end) is passed: the first instant
@@ -29,6 +30,8 @@ import numpy as np
 from tracker.reference.mission import Mission
 
 WINDOW_S = 60.0  # as the path-following laws' default search window
+JUMP = 0.1  # of the window: the lag jumping more than this in a sample is a lost lap
+MAX_PASSES = 50
 
 
 class PathErrors(NamedTuple):
@@ -56,9 +59,27 @@ def path_errors(
     """Cross-track and along-track errors of the positions (x, y) at the times t (module
     docstring)."""
     t = np.asarray(t_s, float)
+    x, y = np.asarray(x_m, float), np.asarray(y_m, float)
     s_ref = np.asarray(mission.s_at(t), float).reshape(t.shape)
-    feet = mission.geometry.nearest_many(x_m, y_m, s_ref, mission.window_m(window_s))
-    return PathErrors(feet.cross_m, s_ref - feet.s_m, feet.s_m, s_ref)
+    w = mission.window_m(window_s)
+    feet = mission.geometry.nearest_many(x, y, s_ref, w)
+    s_foot, cross = feet.s_m.copy(), feet.cross_m.copy()
+    # The lag s_ref - s_foot moves by metres a sample: where it jumps, the aircraft has fallen
+    # (or run) so far from the schedule that the window's other end (a lap ahead, another
+    # branch) became nearer in s. From there on the search follows the lag the sample before
+    # had; a jump that the new search finds again is the path's own (a corner cut) and stays.
+    start = 1
+    for _ in range(MAX_PASSES):
+        lag = s_ref - s_foot
+        jumps = np.flatnonzero(np.abs(np.diff(lag[start - 1 :])) > JUMP * w)
+        if not jumps.size:
+            break
+        j = start + int(jumps[0])
+        redo = mission.geometry.nearest_many(x[j:], y[j:], s_ref[j:] - lag[j - 1], w)
+        if abs((s_ref[j] - redo.s_m[0]) - lag[j - 1]) <= JUMP * w:
+            s_foot[j:], cross[j:] = redo.s_m, redo.cross_m
+        start = j + 1
+    return PathErrors(cross, s_ref - s_foot, s_foot, s_ref)
 
 
 def mark_passes(mission: Mission, t_s: np.ndarray, s_foot_m: np.ndarray) -> list[MarkPass]:
