@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import math
 
+from tracker.log.path_record import path_metadata, scene_update
 from tracker.log.writer import McapLogger
 from tracker.sim.build import Built
 from tracker.sim.metrics import Analysis
@@ -18,6 +19,12 @@ def log_setup(mcap: McapLogger, scn: Scenario, b: Built) -> None:
     """The metadata records ``scenario`` and ``law``, and the design at t = 0."""
     mcap.metadata("scenario", {"yaml": scn.to_yaml(), "seed": str(scn.seed), "name": scn.name})
     mcap.metadata("law", {"name": b.law.name, "params": json.dumps(dict(b.law.params()))})
+    if b.mission is not None:
+        m = b.mission
+        x, y = m.polyline(m.drawn_to_m(scn.duration_s))
+        labels = m.mark_points()
+        scene = scene_update(x, y, -scn.altitude_m, labels)
+        mcap.reference_path(scene, path_metadata(m.kind, x, y, labels))
     d = b.design
     for v in d.violations:
         mcap.event(0.0, "warning", f"design: {v}")
@@ -67,6 +74,21 @@ def log_analysis(mcap: McapLogger, a: Analysis, t_end_s: float, what: dict[str, 
             "warning",
             f"{what[sat.what]} for more than {SATURATION_HOLD_S:g} s: from t = "
             f"{sat.start_s:.2f} s to {sat.end_s:.2f} s ({sat.end_s - sat.start_s:.2f} s{until})",
+        )
+    for p in a.marks:  # each leg entered, each waypoint passed, the path's end
+        what = "entered" if p.kind == "leg" else "reached" if p.kind == "end" else "passed"
+        if p.t_passed_s is None:
+            mcap.event(
+                t_end_s,
+                "warning",
+                f"{p.label}: not {what} (scheduled at t = {p.t_scheduled_s:.2f} s)",
+            )
+            continue
+        mcap.event(
+            p.t_passed_s,
+            "info",
+            f"{p.label} {what} at t = {p.t_passed_s:.2f} s (scheduled {p.t_scheduled_s:.2f} s: "
+            f"{p.error_s:+.2f} s)",
         )
     tr = a.tracking
     if tr.verdict == LOST:

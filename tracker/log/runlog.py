@@ -26,6 +26,7 @@ from google.protobuf import descriptor_pb2
 from google.protobuf.descriptor import Descriptor, FieldDescriptor
 
 from tracker.errors import UserError
+from tracker.log.path_record import read_reference_path
 from tracker.log.scan import LogScan, LogScanError
 from tracker.log.sink import TOPICS
 
@@ -51,6 +52,8 @@ class RunLog:
     topics: dict[str, dict[str, np.ndarray]]  # every topic of the file, in channel order
     events: list[tuple[float, str, str]] = field(default_factory=list)  # (t_s, level, text)
     scenario_yaml: str = ""
+    # the planned path (x [m], y [m], [(label, x, y)]) of /reference/path, None without one
+    reference_path: tuple | None = None
     truncated: bool = False  # the file ends before its data section does (a killed run)
     skipped: list[str] = field(default_factory=list)  # what could not be read, one phrase each
 
@@ -201,6 +204,7 @@ def read_log(source: Path | bytes, label: str | None = None) -> RunLog:
         topics={t: topics[t].columns() for t in names},
         events=events,
         scenario_yaml=scan.metadata.get("scenario", {}).get("yaml", ""),
+        reference_path=read_reference_path(scan.metadata.get("reference_path")),
         truncated=scan.cut,
         skipped=skipped,
     )

@@ -13,15 +13,20 @@ from tracker.laws.base import Envelope, TrackingLaw
 from tracker.laws.design import Design, design_gains
 from tracker.laws.error import pose_from_error
 from tracker.laws.feasibility import reference_demand
-from tracker.laws.path import sample_path
+from tracker.laws.mission_feasibility import (
+    arrival_speed_problem,
+    gust_sigma_mps,
+    mission_violations,
+)
 from tracker.messages import AircraftState, PoseMeasurement, TrackingError
 from tracker.navigation.sensors import split_seed
 from tracker.reference.generator import ReferenceGenerator
+from tracker.reference.mission import Mission, MissionGenerator
 from tracker.sim.loop import Aircraft, Guard, LoopConfig, Navigation
 from tracker.sim.nav_build import navigation_block
 from tracker.sim.plants import Plant, plant_factory
 from tracker.sim.registry import LawContext, law_entry
-from tracker.sim.scenario import Scenario
+from tracker.sim.scenario import Scenario, ScenarioError
 
 NOISE_SOURCES = ("gps", "heading", "jsbsim", "gps_velocity", "airspeed", "imu")  # append only
 
@@ -30,7 +35,7 @@ NOISE_SOURCES = ("gps", "heading", "jsbsim", "gps_velocity", "airspeed", "imu") 
 class Built:
     aircraft: Aircraft
     initial: AircraftState
-    generator: ReferenceGenerator
+    generator: ReferenceGenerator | MissionGenerator
     navigation: Navigation  # the sensors and the estimator the law sees the aircraft through
     loop: LoopConfig
     law: TrackingLaw
@@ -41,6 +46,7 @@ class Built:
     trim: dict | None
     guard: Guard
     bank_limit_rad: float | None = None  # the autopilot's; None: the aircraft has no bank
+    mission: Mission | None = None  # the reference's exact path, timing and marks
 
     def fly(self, n_ticks: int, observers=()):
         """Run the tracking loop on these parts."""
@@ -66,14 +72,15 @@ def build(scn: Scenario) -> Built:
     plant = plant_factory(scn)(scn, pose, v0_mps, rngs["jsbsim"])
     e = scn.tracker.envelope
     env = plant.envelope if e is None else Envelope(e.v_min_mps, e.v_max_mps)
-    design = _design(scn, gen, plant, env)
+    design = _design(scn, plant, env)
+    _check_mission(scn, plant, env, design)
     law_spec = scn.tracker.law
     ctx = LawContext(
         design,
         env,
         plant.bandwidths_hz,
         scn.tracker.turn_rate_feedforward,
-        sample_path(_generator(scn), scn.duration_s),  # a fresh generator: the path ahead
+        scn.mission(),  # the path ahead, in closed form
         plant.bank_limit_rad,
     )
     entry = law_entry(law_spec.kind)
@@ -97,16 +104,21 @@ def build(scn: Scenario) -> Built:
         plant.trim,
         plant.guard,
         plant.bank_limit_rad,
+        scn.mission(),
     )
 
 
-def _generator(scn: Scenario) -> ReferenceGenerator:
+def _generator(scn: Scenario) -> ReferenceGenerator | MissionGenerator:
+    """Eq. (29)'s RK4 (or Euler, Heun) generator for ``segments``; a path's poses in closed
+    form (``tracker.reference.mission``)."""
     t = scn.trajectory
+    if t.segments is None:
+        return MissionGenerator(scn.mission(), t.fs_hz)
     psi0_rad = math.radians(t.start.psi_deg)
     return ReferenceGenerator(t.start.x_m, t.start.y_m, psi0_rad, scn.segments(), t.fs_hz, t.method)
 
 
-def _start(scn: Scenario, gen: ReferenceGenerator) -> tuple[PoseMeasurement, float]:
+def _start(scn: Scenario, gen) -> tuple[PoseMeasurement, float]:
     """The initial pose (the paper's tracking error to the reference start, eq. 8 inverted, or
     an absolute pose) and airspeed (the reference's V_r at t = 0 unless given)."""
     ref0 = gen.pose()
@@ -120,26 +132,42 @@ def _start(scn: Scenario, gen: ReferenceGenerator) -> tuple[PoseMeasurement, flo
     return pose, init.airspeed_mps or ref0.v_mps
 
 
-def _design(scn: Scenario, gen: ReferenceGenerator, plant: Plant, env: Envelope) -> Design:
+def _design(scn: Scenario, plant: Plant, env: Envelope) -> Design:
     """Gains (auto or given) and the feasibility of the reference, eqs. (26)-(28). A
     reference outside the envelope is a violation (reported, flown): V_c is clipped to it."""
     gains_spec = scn.tracker.gains
     bw = plant.bandwidths_hz
+    demand = reference_demand(scn.segments())
     return design_gains(
         bw[0],
         bw[1],
-        gen.u.v_r_range_mps[1],
+        demand.v_r_max_mps,
         kx=None if gains_spec == "auto" else gains_spec.k_x,
         ky=None if gains_spec == "auto" else gains_spec.k_y,
         fc_hz=scn.tracker.fc_hz,
         fs_hz=scn.trajectory.fs_hz,
         fraction=scn.tracker.design_fraction,
-        demand=reference_demand(gen.u.segments),
+        demand=demand,
         envelope_mps=(env.v_min_mps, env.v_max_mps),
         bank_limit_rad=plant.bank_limit_rad,
         wind_mps=math.hypot(scn.wind.north_mps, scn.wind.east_mps),
         ends=plant.bandwidth_ends,
     )
+
+
+def _check_mission(scn: Scenario, plant: Plant, env: Envelope, design: Design) -> None:
+    """A path's arcs against the bank and the turn radius (reported among the violations);
+    an arrival time whose V_r the envelope cannot fly (refused: ScenarioError)."""
+    wind = math.hypot(scn.wind.north_mps, scn.wind.east_mps)
+    m, speed = scn.mission(), scn.trajectory.speed
+    if speed is not None and speed.arrive_at_s is not None:
+        v_r = float(m.timing.v_at_s(0.0))
+        why = arrival_speed_problem(v_r, speed.arrive_at_s, (env.v_min_mps, env.v_max_mps), wind)
+        if why is not None:
+            raise ScenarioError(why)
+    gust = gust_sigma_mps(scn.turbulence.severity, scn.turbulence.wind_at_20ft_mps)
+    envelope = (env.v_min_mps, env.v_max_mps)
+    design.violations.extend(mission_violations(m, plant.bank_limit_rad, envelope, wind, gust))
 
 
 def _navigation(scn: Scenario, rngs: dict, aircraft: Aircraft) -> Navigation:
