@@ -75,15 +75,3 @@ class JSBSimAircraft:
         self.last = out
         self._state = self.plant.state()
         return self._state
-
-
-def make_aircraft(
-    aircraft: str, profile, dt_s: float, origin: Origin = DEFAULT_ORIGIN, seed: int = 0
-):
-    """The JSBSim aircraft of a profile's kind: the Python autopilot's (``JSBSimAircraft``) or
-    the airframe's own autopilot's (``kind: jsbsim``: ``autopilot.jsbsim_own``)."""
-    if getattr(profile, "kind", "python") == "jsbsim":
-        from autopilot.jsbsim_own import OwnAutopilotAircraft
-
-        return OwnAutopilotAircraft(aircraft, profile, dt_s, origin, seed)
-    return JSBSimAircraft(aircraft, profile, dt_s, origin, seed)

@@ -88,6 +88,13 @@ class OwnAutopilotAircraft:
         self._s_v = pid_start(s.airspeed_mps, t.throttle)
         return s
 
+    def inertial_body(self) -> tuple[float, float, float, float, float, float]:
+        """What an ideal IMU at the centre of gravity senses now: body rates p, q, r [rad/s]
+        (of the last state) and the specific force f_x, f_y, f_z [m/s^2], body axes."""
+        s = self._state
+        fx, fy, fz = self.plant.specific_force_mps2()
+        return s[12], s[13], s[14], fx, fy, fz  # p_radps, q_radps, r_radps
+
     def step(self, cmd: AutopilotCommand) -> AircraftState:
         t, s = self.trim, self._state
         throttle, self._s_v = self._pid_v(self._s_v, cmd.airspeed_mps, s.airspeed_mps, t.throttle)

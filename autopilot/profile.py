@@ -17,14 +17,14 @@ from typing import Literal
 import yaml
 from pydantic import Field, ValidationError
 
-from aircraft import MODELS_DIR
 from aircraft.trim_spec import TrimSettings
+from autopilot.kinds import AUTOPILOTS
 from autopilot.profile_base import GuardSpec, PIDSpec, ProfileBase
 from autopilot.profile_sections import ActuatorSpec, FittedModel, Identified, SignSpec
 from tracker.config import Frozen, first_error, load_yaml, read_config_mapping
+from tracker.plugins import resolve
 
-PROFILE_NAME = "autopilot.yaml"
-OWN_PROFILE_NAME = "own_autopilot.yaml"
+PROFILE_NAME = AUTOPILOTS.get("python").profile_file  # the Python autopilot's profile file
 __all__ = [
     "AutopilotProfile",
     "GuardSpec",
@@ -112,10 +112,7 @@ def profile_path(aircraft: str, autopilot: str = "python") -> Path:
     """The default profile of ``aircraft``: ``autopilot.yaml`` (``own_autopilot.yaml`` for its
     own JSBSim autopilot) beside an aircraft XML path, else the shipped one in
     ``aircraft/models/<name>/`` (ours and bundled airframes alike)."""
-    name = OWN_PROFILE_NAME if autopilot == "jsbsim" else PROFILE_NAME
-    if aircraft.endswith(".xml"):
-        return Path(aircraft).parent / name
-    return MODELS_DIR / aircraft / name
+    return AUTOPILOTS.get(autopilot).profile_path(aircraft)
 
 
 class ProfileError(ValueError):
@@ -139,10 +136,11 @@ def load_profile(path: Path):
 
 
 def _validate(raw: dict):
-    if raw.get("kind") == "jsbsim":
-        from autopilot.own_profile import OwnAutopilotProfile
-
-        return OwnAutopilotProfile.model_validate(raw)
+    """The profile of the autopilot kind ``raw["kind"]`` names (``autopilot.kinds``); an
+    unknown kind is the Python autopilot's, whose model names the kinds it accepts."""
+    kind = raw.get("kind", "python")
+    if isinstance(kind, str) and kind in AUTOPILOTS:
+        return resolve(AUTOPILOTS.get(kind).profile_model).model_validate(raw)
     return AutopilotProfile.model_validate(raw)
 
 

@@ -22,7 +22,7 @@ from autopilot.identify.sysid import (
     reference_gain,
     step_metrics,
 )
-from autopilot.jsbsim_aircraft import make_aircraft
+from autopilot.kinds import make_aircraft
 from autopilot.profile import AutopilotProfile, FittedModel, Identified
 from tracker.messages import AutopilotCommand
 

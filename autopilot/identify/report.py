@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from autopilot.kinds import AUTOPILOTS
 from tracker.errors import UserError
 from tracker.units import HZ_TO_RADPS
 
@@ -29,7 +30,7 @@ def run_identification(
     except (OSError, ValueError) as exc:
         raise UserError(f"profile: {str(exc).splitlines()[0]}") from None
     results = identify_all(aircraft, profile, v_mps, h_m)
-    if getattr(profile, "kind", "python") == "python":
+    if not AUTOPILOTS.get(profile.kind).own_autopilot:
         plant = JSBSimPlant(aircraft)
         tr = trim(plant, v_mps, h_m, settings=profile.trim_settings())
         lin = predicted_bandwidths_hz(linearize(plant, tr, profile.trim_settings()), tr, profile)

@@ -16,7 +16,7 @@ from aircraft.jsbsim_plant import JSBSimPlant
 from aircraft.linear import linearize
 from aircraft.trim import trim
 from autopilot.identify.linear_check import closed_loop
-from autopilot.jsbsim_aircraft import make_aircraft
+from autopilot.kinds import make_aircraft
 from autopilot.profile import load_profile, profile_path
 from tests.helpers.scenarios import scenario
 from tracker.messages import AutopilotCommand

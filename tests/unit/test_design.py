@@ -22,7 +22,7 @@ def test_paper_numbers_give_the_bounds_and_flag_the_papers_kx():
 def test_auto_design_takes_the_stated_fraction_of_each_bound_and_satisfies_the_rules():
     d = design_gains(0.3, 0.2, 25.0, fraction=0.5)
     assert d.kx == pytest.approx(0.5 * d.kx_max) and d.ky == pytest.approx(0.5 * d.ky_max)
-    assert d.violations == []
+    assert d.violations == ()
     assert 2 * math.pi * d.fc_min_hz == pytest.approx(30 * d.bh_radps)
 
 

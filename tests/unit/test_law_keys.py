@@ -64,8 +64,11 @@ def test_left_out_keys_take_the_designs_bandwidths():
 @pytest.mark.parametrize("name", ["l1", "npfg", "kanayama"])
 def test_a_law_that_commands_bank_needs_an_aircraft_with_a_bank_loop(name):
     entry = law_entry(name)
+    assert entry.needs_bank  # declared by its registry entry
     no_bank = LawContext(DESIGN, CTX.envelope, CTX.bandwidths_hz, False, CTX.path, None)
     with pytest.raises(ValueError, match="commands bank"):
-        entry.make(entry.params(), no_bank)
+        entry.build(entry.params(), no_bank)
+    assert entry.build(entry.params(), CTX).name == name  # with a bank loop it is made
     vf = law_entry("vector_field")
-    assert vf.make(vf.params(), no_bank).name == "vector_field"  # a heading law flies anywhere
+    assert not vf.needs_bank
+    assert vf.build(vf.params(), no_bank).name == "vector_field"  # a heading law flies anywhere

@@ -257,7 +257,7 @@ def test_a_turn_above_70_percent_of_the_bank_limit_is_reported_below_it_is_not()
     w70 = G_MPS2 * math.tan(0.7 * LIM) / 25.0  # omega_r that needs exactly 70 % of 35 deg
     ok = _design([Segment(60.0, 25.0, 0.99 * w70)], bank_limit_rad=LIM)
     bad = _design([Segment(60.0, 25.0, 1.01 * w70)], bank_limit_rad=LIM)
-    assert ok.violations == []
+    assert ok.violations == ()
     assert len(bad.violations) == 1 and "bank" in bad.violations[0]
     assert "70%" in bad.violations[0] and "35 deg" in bad.violations[0]
     assert bad.kx == ok.kx and bad.ky == ok.ky  # reported, never corrected
@@ -270,7 +270,7 @@ def test_a_turn_above_70_percent_of_the_bank_limit_is_reported_below_it_is_not()
 
 def test_without_a_bank_limit_the_turn_is_not_checked():
     d = _design([Segment(60.0, 25.0, 0.3)])
-    assert d.violations == [] and d.turn_bank_rad > LIM
+    assert d.violations == () and d.turn_bank_rad > LIM
 
 
 @pytest.mark.parametrize(
@@ -287,7 +287,7 @@ def test_a_reference_airspeed_outside_the_envelope_is_reported(segments, needle)
 
 def test_with_wind_the_air_relative_speed_v_r_plus_minus_w_must_fit_the_envelope():
     segs = [Segment(60.0, 25.0, 0.05)]
-    assert _design(segs, envelope_mps=(20.0, 35.0), wind_mps=5.0).violations == []
+    assert _design(segs, envelope_mps=(20.0, 35.0), wind_mps=5.0).violations == ()
     d = _design(segs, envelope_mps=(20.0, 35.0), wind_mps=6.0)
     assert len(d.violations) == 1 and "V_r - |W| = 25 - 6 = 19" in d.violations[0]
     assert d.airspeed_needed_mps == (19.0, 31.0)

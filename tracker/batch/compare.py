@@ -19,7 +19,8 @@ from pathlib import Path
 import numpy as np
 
 from tracker.batch.lock import FolderLock
-from tracker.batch.report import load_rows, metric, verdict
+from tracker.batch.report import load_rows
+from tracker.batch.rows import metric, verdict
 from tracker.batch.runner import execute, plan
 from tracker.errors import UserError
 from tracker.outputs import check_out_dir, make_out_dir

@@ -15,6 +15,7 @@ import numpy as np
 
 from aircraft import DEFAULT_AIRCRAFT, MODELS_DIR
 from tracker.sim.dispersions import Grid, MonteCarloSpec
+from tracker.sim.kinds import aircraft_kind
 
 ORDER = (
     "x_e_m",
@@ -139,9 +140,18 @@ def overrides_for(
         ov.append(("tracker.gains", {"k_x": params["k_x"], "k_y": params["k_y"]}))
     if "law" in params:
         ov.append(("tracker.law", params["law"]))
+    return ov + _aircraft_overrides(params, base, work_dir, write)
+
+
+def _aircraft_overrides(
+    params: dict, base: dict, work_dir: Path, write: bool
+) -> list[tuple[str, object]]:
+    """The overrides of the dispersions that act on the aircraft, as its kind allows."""
+    ov: list[tuple[str, object]] = []
     aircraft = base.get("aircraft", DEFAULT_AIRCRAFT)
+    kind = aircraft_kind(aircraft)
     if "inner_bw_scale" in params:
-        if aircraft != "kinematic":
+        if "kinematic" not in kind.acts_on:  # the kinematic section's inner loops
             raise ValueError("montecarlo.inner_bw_scale applies to aircraft: kinematic")
         k = base.get("kinematic", {})
         s = params["inner_bw_scale"]
@@ -161,7 +171,7 @@ def overrides_for(
         if not base.get("profile"):
             ov.append(("profile", str(MODELS_DIR / aircraft / "autopilot.yaml")))
     if "pid_gain_scale" in params:
-        if aircraft == "kinematic":
+        if kind.load_profile is None:  # no autopilot profile, no PIDs to scale
             raise ValueError(
                 "montecarlo.pid_gain_scale applies to JSBSim aircraft (autopilot PIDs)"
             )

@@ -7,13 +7,17 @@ version): every statistic uses the finite values only and says how many there we
 
 from __future__ import annotations
 
-import math
+import os
 from collections import Counter
 from pathlib import Path
 
 import numpy as np
 
+from tracker.batch.results import Results
+from tracker.batch.rows import finite, metric, verdict
+from tracker.batch.sweep import print_sweep, sweep_figure, sweep_table, swept_parameter
 from tracker.errors import UserError
+from tracker.sim.verdict import CONVERGED, VERDICTS
 
 METRICS = (
     "rms_pos_err_m",
@@ -33,29 +37,7 @@ METRICS = (
 )
 
 
-def _finite(x) -> float | None:
-    """``x`` as a float when it is a finite number, else None."""
-    if isinstance(x, bool) or not isinstance(x, int | float):
-        return None
-    return float(x) if math.isfinite(x) else None
-
-
-def metric(row: dict, name: str) -> float | None:
-    m = row.get("metrics")
-    return _finite(m.get(name)) if isinstance(m, dict) else None
-
-
-def verdict(row: dict) -> str:
-    """The row's tracking verdict ("none" when the run has none)."""
-    v = row.get("tracking")
-    if v is None and isinstance(row.get("metrics"), dict):
-        v = row["metrics"].get("tracking")
-    return v if isinstance(v, str) else "none"
-
-
 def load_rows(out: Path) -> list[dict]:
-    from tracker.batch.results import Results
-
     """The rows of ``out/results.sqlite``, opened read-only; UserError (one line) unless it
     is a readable batch database."""
     db = out / "results.sqlite"
@@ -67,8 +49,6 @@ def load_rows(out: Path) -> list[dict]:
 
 
 def summarise(rows: list[dict]) -> dict:
-    from tracker.sim.verdict import CONVERGED, VERDICTS
-
     ok = [r for r in rows if r["status"] == "completed"]
     table = {}
     for m in METRICS:
@@ -96,8 +76,6 @@ def summarise(rows: list[dict]) -> dict:
         "failures": dict(reasons),
         "infrastructure_failures": sum(r.get("failure") == "infrastructure" for r in rows),
     }
-    from tracker.batch.sweep import sweep_table, swept_parameter
-
     if (param := swept_parameter(rows)) is not None:
         out["sweep"] = {"parameter": param, "cells": sweep_table(rows, param)}
     return out
@@ -115,8 +93,6 @@ def print_summary(s: dict) -> None:
 
         print(f"{m:<22} {d['n']:5d} {f(d['p50'])} {f(d['p95'])} {f(d['max'])}")
     if "sweep" in s:
-        from tracker.batch.sweep import print_sweep
-
         print_sweep(s["sweep"]["parameter"], s["sweep"]["cells"])
     if s["failures"]:
         infra = s.get("infrastructure_failures", 0)
@@ -131,8 +107,6 @@ FIGURES = ("position_error.png", "histograms.png", "metric_vs_params.png")
 
 def check_figures(out: Path) -> None:
     """The figures can be written in ``out`` (UserError, one line, before any table)."""
-    import os
-
     bad = None if os.access(out, os.W_OK | os.X_OK) else out
     for name in FIGURES:
         p = out / name
@@ -146,7 +120,7 @@ def figures(rows: list[dict], out: Path) -> list[Path]:
     """position_error.png, histograms.png, (when parameters are dispersed)
     metric_vs_params.png and (when one is swept) sweep_<parameter>.png in ``out``; returns
     the paths written."""
-    import matplotlib
+    import matplotlib  # here, not at the top: matplotlib costs a second of start-up
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -160,8 +134,6 @@ def figures(rows: list[dict], out: Path) -> list[Path]:
         ("sweep", _sweep_figure),
     ):
         if name == "sweep":
-            from tracker.batch.sweep import swept_parameter
-
             name = f"sweep_{swept_parameter(rows)}.png"
         fig = draw(plt, rows, done)
         if fig is not None:
@@ -187,7 +159,7 @@ def _error_figure(plt, rows: list[dict], done: list[dict]):
         ax.semilogy(t, np.maximum(e, 1e-3), lw=0.6, alpha=0.5, color="tab:blue")
         if np.isfinite(e).any():
             top = max(top, float(e[np.isfinite(e)].max()))
-        if _finite(r.get("chi0_m")) and _finite(r.get("k_radps")):
+        if finite(r.get("chi0_m")) and finite(r.get("k_radps")):
             bound = r["chi0_m"] * np.exp(-r["k_radps"] * t)
             ax.semilogy(t, bound, lw=0.5, ls="--", alpha=0.4, color="tab:red")
     ax.plot([], [], color="tab:blue", label="true position error, each run")
@@ -216,8 +188,6 @@ def _histograms(plt, rows: list[dict], done: list[dict]):
 
 def _sweep_figure(plt, rows: list[dict], done: list[dict]):
     """The sweep's metrics against its parameter, one line per law (None: no sweep)."""
-    from tracker.batch.sweep import sweep_figure, sweep_table, swept_parameter
-
     param = swept_parameter(rows)
     return None if param is None else sweep_figure(plt, param, sweep_table(rows, param))
 
@@ -229,7 +199,7 @@ def _params_figure(plt, rows: list[dict], done: list[dict]):
             k
             for r in done
             for k, v in (r.get("params") or {}).items()
-            if k != "seed" and _finite(v) is not None
+            if k != "seed" and finite(v) is not None
         }
     )
     if not keys:
@@ -239,7 +209,7 @@ def _params_figure(plt, rows: list[dict], done: list[dict]):
         pts = [
             (p, y)
             for r in done
-            if (p := _finite((r.get("params") or {}).get(k))) is not None
+            if (p := finite((r.get("params") or {}).get(k))) is not None
             and (y := metric(r, "rms_pos_err_m")) is not None
         ]
         ax.plot([p for p, _ in pts], [y for _, y in pts], ".")

@@ -26,8 +26,9 @@ from tracker.batch.lock import FolderLock
 from tracker.batch.results import INFRA, Results, failure_kind
 from tracker.errors import UserError
 from tracker.outputs import check_out_dir, make_out_dir
+from tracker.sim.kinds import aircraft_kind
+from tracker.sim.registry import law_entry
 
-PROP2_LAWS = ("low2010", "low2010_wind")  # the laws whose error has Proposition 2's bound
 SERIES_HZ = 1.0  # decimation of the stored true position error series
 MAX_RUNS = 100_000  # a plan holds every run's parameters in memory
 MAX_JOBS_PER_CORE = 4  # each worker is a process of ~60 MB with JSBSim
@@ -106,7 +107,7 @@ def _fill(row: dict, job: Job, scn, res, out: Path | None) -> None:
         row["series"] = _series(cols, max(1, round(scn.tracker.fc_hz / SERIES_HZ)))
         pos = np.hypot(cols["x_e_true_m"], cols["y_e_true_m"])
         row["chi0_m"] = float(pos[0])
-        if s.law["name"] in PROP2_LAWS:  # the bound of Proposition 2 is the paper's law's
+        if law_entry(s.law["name"]).prop2_bound:  # Proposition 2's bound: the paper's law's
             row["k_radps"] = min(s.gains["k_x"], s.gains["k_y"] * float(cols["v_r_mps"][0]))
     if out is not None:
         if job.keep_log == "all" or (job.keep_log == "failed" and s.status != "completed"):
@@ -189,9 +190,10 @@ def plan(
 
 
 def _check_jobs(scenario: Path, jobs: list[Job], raw: dict) -> None:
-    """The first run of each law loads (the dispersions' overrides are valid); on the
-    kinematic aircraft, where a build costs nothing and cannot fail to trim, it also builds
-    (a law the aircraft cannot fly is refused here, not in every run)."""
+    """The first run of each law loads (the dispersions' overrides are valid); on an aircraft
+    kind whose build costs nothing and cannot fail to trim (``built_at_plan``: the kinematic
+    aircraft), it also builds (a law the aircraft cannot fly is refused here, not in every
+    run)."""
     from tracker.batch.montecarlo import overrides_for
     from tracker.sim.build import build
     from tracker.sim.scenario import load_scenario
@@ -202,7 +204,7 @@ def _check_jobs(scenario: Path, jobs: list[Job], raw: dict) -> None:
     for j in firsts.values():  # nothing written: the unscaled airframe stands in
         ov = overrides_for(j.params, raw, Path(j.work_dir), write=False)
         scn = load_scenario(scenario, list(j.overrides) + ov)
-        if scn.aircraft == "kinematic":
+        if aircraft_kind(scn.aircraft).built_at_plan:
             build(scn)
 
 

@@ -16,6 +16,8 @@ from collections import Counter
 
 import numpy as np
 
+from tracker.batch.rows import metric, verdict
+
 MAX_LEVELS = 12
 PREFERRED = "wind_speed_mps"
 TABLE_METRICS = ("rms_pos_err_m", "rms_path_err_m", "max_along_err_m", "max_pos_err_m")
@@ -55,8 +57,6 @@ def swept_parameter(rows: list[dict]) -> str | None:
 
 def sweep_table(rows: list[dict], param: str) -> list[dict]:
     """One entry per (law, value) over every row with that value (failed runs counted)."""
-    from tracker.batch.report import metric, verdict
-
     cells: dict[tuple[str, float], list[dict]] = {}
     for r in rows:
         x = _num((r.get("params") or {}).get(param))
@@ -100,7 +100,7 @@ def print_sweep(param: str, table: list[dict]) -> None:
 
 def sweep_figure(plt, param: str, table: list[dict]):
     """The rms position and path errors against ``param``, one line per law, 10-90 % bands."""
-    from matplotlib.ticker import FuncFormatter
+    from matplotlib.ticker import FuncFormatter  # here: matplotlib is slow to import
 
     plain = FuncFormatter(lambda v, _: f"{v:g}")
 

@@ -10,6 +10,7 @@ import math
 from tracker.log.writer import McapLogger
 from tracker.sim.build import Built
 from tracker.sim.metrics import Analysis
+from tracker.sim.registry import law_entry
 from tracker.sim.scenario import Scenario
 from tracker.sim.verdict import CONVERGED, LOST, SATURATION_HOLD_S
 
@@ -44,11 +45,12 @@ def log_setup(mcap: McapLogger, scn: Scenario, b: Built) -> None:
 
 
 def saturation_names(b: Built) -> dict[str, str]:
-    """How each kind of saturation reads in an event. A law with a ``saturation_note`` (what
-    it does when the envelope clips its speed) has it added to the V_c events."""
+    """How each kind of saturation reads in an event. A law whose registry entry has a
+    ``saturation_note`` (what it does when the envelope clips its speed) has it added to the
+    V_c events."""
     env = b.envelope
     lim = f"{math.degrees(b.bank_limit_rad):g}" if b.bank_limit_rad is not None else "?"
-    note = getattr(b.law, "saturation_note", "")  # a law may say what it does there
+    note = law_entry(b.law.name).saturation_note
     return {
         "V_c": f"V_c at the airspeed envelope [{env.v_min_mps:g}, {env.v_max_mps:g}] m/s"
         + (f" ({note})" if note else ""),

@@ -18,7 +18,7 @@ separation, which leaves margin for an identified bandwidth that is optimistic.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, replace
 
 from tracker.laws.design_ends import EndMargin, end_margin, end_violations
 from tracker.laws.feasibility import BANK_FRACTION_MAX, ReferenceDemand, feasibility_violations
@@ -30,8 +30,9 @@ RATIO_ATOL = 1e-9
 
 @dataclass(frozen=True)
 class Design:
-    """The result of the design: its inputs, the chosen gains and rates, and every violation.
-    The bounds and margins are derived (properties), and ``as_dict`` lists them too."""
+    """The result of the design: its inputs, the chosen gains and rates, and every violation
+    (a tuple: built whole by ``design_gains``, never appended to). The bounds and margins are
+    derived (properties), and ``as_dict`` lists them too."""
 
     airspeed_bw_hz: float
     heading_bw_hz: float
@@ -44,7 +45,7 @@ class Design:
     sampling_factor: float
     gains_source: str  # "proposed" or "auto (fraction of bounds)"
     demand: ReferenceDemand  # the reference's worst cases checked
-    violations: list[str] = field(default_factory=list)
+    violations: tuple[str, ...] = ()
     bank_limit_rad: float | None = None  # the autopilot's (None: no bank, not checked)
     envelope_mps: tuple[float, float] | None = None  # None: not checked
     wind_mps: float = 0.0  # steady horizontal wind speed |W|
@@ -140,6 +141,7 @@ def design_gains(
     wind_mps: float = 0.0,
     bank_fraction_max: float = BANK_FRACTION_MAX,
     ends: tuple[tuple[float, float, float], ...] = (),
+    notes: tuple[str, ...] = (),
 ) -> Design:
     """Design (or check) k_x, k_y and f_c from the inner-loop bandwidths [Hz], eqs. (26)-(28),
     and the reference's feasibility. Proposed gains are kept and checked; missing ones are
@@ -147,7 +149,8 @@ def design_gains(
     reference's worst cases (default: V_r = ``v_r_mps`` at ``omega_r_max_radps``); the bank is
     checked with a ``bank_limit_rad``, the airspeeds with an ``envelope_mps`` (v_min, v_max).
     ``ends``: (V, B_v, B_psi [Hz]) at each end of the airspeeds flown; the margins of the
-    gains there are reported, and one at or above its bound is a violation."""
+    gains there are reported, and one at or above its bound is a violation. ``notes``: the
+    caller's own findings, listed after the design's violations."""
     _check_inputs(
         airspeed_bw_hz, heading_bw_hz, v_r_mps, separation, sampling_factor, fraction, wind_mps
     )
@@ -172,12 +175,12 @@ def design_gains(
         wind_mps=wind_mps,
         ends=tuple(end_margin(kx, ky, v, bv, bp, separation) for v, bv, bp in ends),
     )
-    d.violations.extend(_gain_violations(d) + _rate_violations(d, fc_hz) + end_violations(d.ends))
-    d.violations.extend(
-        feasibility_violations(d.demand, envelope_mps, bank_limit_rad, wind_mps, bank_fraction_max)
+    found = _gain_violations(d) + _rate_violations(d, fc_hz) + end_violations(d.ends)
+    found += feasibility_violations(
+        d.demand, envelope_mps, bank_limit_rad, wind_mps, bank_fraction_max
     )
-    d.violations.extend(_turn_rate_violations(d))
-    return d
+    found += _turn_rate_violations(d)
+    return replace(d, violations=(*found, *notes))
 
 
 def _turn_rate_violations(d: Design) -> list[str]:

@@ -1,6 +1,7 @@
 """From a validated scenario to the loop's parts: aircraft, generator, sensor, law.
 
-The aircraft comes from ``tracker.sim.plants`` (the ``aircraft`` key), the law from
+The aircraft comes from its kind in ``tracker.sim.kinds`` (the ``aircraft`` key), the
+navigation from ``tracker.sim.estimators`` (``navigation.estimator``), the law from
 ``tracker.sim.registry`` (``tracker.law``), its gains from the design of eqs. (26)-(28).
 """
 
@@ -16,10 +17,12 @@ from tracker.laws.feasibility import reference_demand
 from tracker.laws.path import sample_path
 from tracker.messages import AircraftState, PoseMeasurement, TrackingError
 from tracker.navigation.sensors import split_seed
+from tracker.plugins import resolve
 from tracker.reference.generator import ReferenceGenerator
-from tracker.sim.loop import Aircraft, Guard, LoopConfig, Navigation
+from tracker.sim.kinds import aircraft_kind
+from tracker.sim.loop import Aircraft, Guard, LoopConfig, Navigation, run_loop
 from tracker.sim.nav_build import navigation_block
-from tracker.sim.plants import Plant, plant_factory
+from tracker.sim.plants import Plant
 from tracker.sim.registry import LawContext, law_entry
 from tracker.sim.scenario import Scenario
 
@@ -44,8 +47,6 @@ class Built:
 
     def fly(self, n_ticks: int, observers=()):
         """Run the tracking loop on these parts."""
-        from tracker.sim.loop import run_loop
-
         return run_loop(
             self.aircraft,
             self.initial,
@@ -63,11 +64,19 @@ def build(scn: Scenario) -> Built:
     rngs = split_seed(scn.seed, NOISE_SOURCES)
     gen = _generator(scn)
     pose, v0_mps = _start(scn, gen)
-    plant = plant_factory(scn)(scn, pose, v0_mps, rngs["jsbsim"])
+    make_plant = resolve(aircraft_kind(scn.aircraft).build)
+    plant = make_plant(scn, pose, v0_mps, rngs["jsbsim"])
     e = scn.tracker.envelope
     env = plant.envelope if e is None else Envelope(e.v_min_mps, e.v_max_mps)
-    design = _design(scn, gen, plant, env)
     law_spec = scn.tracker.law
+    entry = law_entry(law_spec.kind)
+    notes = ()
+    if scn.tracker.turn_rate_feedforward and not entry.turn_rate_feedforward:
+        notes = (
+            f"tracker.turn_rate_feedforward has no effect on the law {entry.name}: it commands "
+            "bank, with its own curvature term or none (README, Law catalogue)",
+        )
+    design = _design(scn, gen, plant, env, notes)
     ctx = LawContext(
         design,
         env,
@@ -76,13 +85,7 @@ def build(scn: Scenario) -> Built:
         sample_path(_generator(scn), scn.duration_s),  # a fresh generator: the path ahead
         plant.bank_limit_rad,
     )
-    entry = law_entry(law_spec.kind)
-    law = entry.make(law_spec.resolved_params(), ctx)
-    if scn.tracker.turn_rate_feedforward and not entry.turn_rate_feedforward:
-        design.violations.append(
-            f"tracker.turn_rate_feedforward has no effect on the law {entry.name}: it commands "
-            "bank, with its own curvature term or none (README, Law catalogue)"
-        )
+    law = entry.build(law_spec.resolved_params(), ctx)
     return Built(
         plant.aircraft,
         plant.initial,
@@ -120,7 +123,9 @@ def _start(scn: Scenario, gen: ReferenceGenerator) -> tuple[PoseMeasurement, flo
     return pose, init.airspeed_mps or ref0.v_mps
 
 
-def _design(scn: Scenario, gen: ReferenceGenerator, plant: Plant, env: Envelope) -> Design:
+def _design(
+    scn: Scenario, gen: ReferenceGenerator, plant: Plant, env: Envelope, notes: tuple[str, ...]
+) -> Design:
     """Gains (auto or given) and the feasibility of the reference, eqs. (26)-(28). A
     reference outside the envelope is a violation (reported, flown): V_c is clipped to it."""
     gains_spec = scn.tracker.gains
@@ -139,6 +144,7 @@ def _design(scn: Scenario, gen: ReferenceGenerator, plant: Plant, env: Envelope)
         bank_limit_rad=plant.bank_limit_rad,
         wind_mps=math.hypot(scn.wind.north_mps, scn.wind.east_mps),
         ends=plant.bandwidth_ends,
+        notes=notes,
     )
 
 

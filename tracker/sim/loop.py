@@ -42,6 +42,11 @@ class Aircraft(Protocol):
 
     def step(self, cmd: AutopilotCommand) -> AircraftState: ...
 
+    def inertial_body(self) -> tuple[float, float, float, float, float, float]:
+        """What an ideal IMU senses now: body rates p, q, r [rad/s], specific force f_x, f_y,
+        f_z [m/s^2]. Called only on the aircraft of a kind that declares ``has_imu``."""
+        ...
+
 
 class Navigation(Protocol):
     """What the tracker sees of the aircraft: ``measure`` once per control sample; an

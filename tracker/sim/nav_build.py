@@ -1,16 +1,17 @@
-"""From a scenario's ``navigation`` section to the loop's navigation block.
+"""From a scenario's ``navigation`` section to the loop's navigation block: the factories of
+the estimators of ``tracker.sim.estimators``.
 
-``none`` and ``hold`` with white GPS noise, no latency and fixes on control samples are the
-paper's ``PoseSensor`` (today's code path, bit for bit); other fix rates, a latency or the
-Gauss-Markov model run the GPS on the aircraft-step clock (``FixNav``); ``ekf`` is ``EkfNav``
-with the IMU sampled at every aircraft step. The wind a ground-referenced law reads is the
-low-pass of ``tracker.wind_estimate`` for ``none`` and ``hold``, the filter's own for ``ekf``,
-or, with ``wind_estimate: truth``, the scenario's steady wind.
+``none`` and ``hold`` run the GPS on the aircraft-step clock, at any fix rate, latency and
+error model (``FixNav``); ``ekf`` is ``EkfNav`` with the IMU sampled at every aircraft step.
+The wind a ground-referenced law reads is the low-pass of ``tracker.wind_estimate`` for an
+estimator without a wind estimate of its own, the filter's own for ``ekf``, or, with
+``wind_estimate: truth``, the scenario's steady wind.
 """
 
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 from tracker.navigation import ekf
 from tracker.navigation.ekf_design import EkfDesign, manoeuvre_noise
@@ -18,22 +19,49 @@ from tracker.navigation.ekf_nav import ekf_block
 from tracker.navigation.gps import GpsErrors, GpsNoise, GpsReceiver
 from tracker.navigation.imu import Imu
 from tracker.navigation.raw import FixNav
-from tracker.navigation.sensors import NoiseSpec, PoseSensor, WhiteSensor
+from tracker.navigation.sensors import WhiteSensor
 from tracker.navigation.wind import KnownWind, WindEstimator
+from tracker.plugins import resolve
 from tracker.rates import integer_ratio
+from tracker.sim.errors import ScenarioError
+from tracker.sim.estimators import estimator_entry
 from tracker.sim.loop import Aircraft, Navigation
-from tracker.sim.scenario import Scenario, ScenarioError
+
+if TYPE_CHECKING:  # the scenario is validated above this module; only its type is named here
+    from tracker.sim.scenario import Scenario
 
 
 def navigation_block(scn: Scenario, rngs: dict, aircraft: Aircraft) -> Navigation:
     """The navigation block of ``scn`` for ``aircraft``, its noise from ``rngs``."""
-    nav, w = scn.navigation, scn.tracker.wind_estimate
-    block = _sensors(scn, rngs, aircraft)
+    entry = estimator_entry(scn.navigation.estimator)
+    block = resolve(entry.make)(scn, rngs, aircraft)
+    w = scn.tracker.wind_estimate
     if w == "truth":
         return KnownWind(block, (scn.wind.north_mps, scn.wind.east_mps))
-    if nav.estimator == "ekf":
+    if entry.estimates_wind:
         return block
     return WindEstimator(block, w.tau_s, 1.0 / scn.tracker.fc_hz)
+
+
+def raw_fixes(scn: Scenario, rngs: dict, aircraft: Aircraft) -> Navigation:
+    """``none``: the law runs on each new fix, with the heading and airspeed sampled then."""
+    receiver, heading, airspeed = _sensors(scn, rngs, aircraft)
+    return FixNav(receiver, heading, airspeed, new_only=True)
+
+
+def held_fixes(scn: Scenario, rngs: dict, aircraft: Aircraft) -> Navigation:
+    """``hold``: the last fix at every control sample, heading and airspeed sampled afresh."""
+    receiver, heading, airspeed = _sensors(scn, rngs, aircraft)
+    return FixNav(receiver, heading, airspeed, new_only=False)
+
+
+def ekf_navigation(scn: Scenario, rngs: dict, aircraft: Aircraft) -> Navigation:
+    """``ekf``: the filter of ``tracker.navigation.ekf_nav`` on the aircraft's IMU."""
+    receiver, heading, airspeed = _sensors(scn, rngs, aircraft)
+    period_s = aircraft.ticks_per_step / scn.sim_hz
+    imu = Imu(scn.navigation.imu.noise(), period_s, rngs["imu"])
+    design = _design(scn)
+    return ekf_block(design, period_s, receiver, imu, aircraft.inertial_body, heading, airspeed)
 
 
 def _timing(scn: Scenario, aircraft: Aircraft) -> tuple[int, int]:
@@ -51,33 +79,13 @@ def _timing(scn: Scenario, aircraft: Aircraft) -> tuple[int, int]:
     return per_fix, latency
 
 
-def _sensors(scn: Scenario, rngs: dict, aircraft: Aircraft) -> Navigation:
+def _sensors(
+    scn: Scenario, rngs: dict, aircraft: Aircraft
+) -> tuple[GpsReceiver, WhiteSensor, WhiteSensor]:
+    """The GPS receiver on the aircraft-step clock, the heading and the airspeed sensors."""
     nav = scn.navigation
     g, h, a = nav.gps, nav.heading, nav.airspeed
     per_fix, latency = _timing(scn, aircraft)
-    n_c = scn.rates.ticks_per_control
-    new_only = nav.estimator == "none"
-    if nav.estimator != "ekf" and g.model == "white" and not latency and per_fix % n_c == 0:
-        spec = NoiseSpec(
-            g.sigma_x_m,
-            g.sigma_y_m,
-            h.sigma_rad,
-            g.bias_x_m,
-            g.bias_y_m,
-            h.bias_rad,
-            g.sigma_v_mps,
-            a.sigma_mps,
-        )
-        gps_every = per_fix // n_c
-        return PoseSensor(
-            spec,
-            rngs["gps"],
-            rngs["heading"],
-            gps_every,
-            rngs["gps_velocity"],
-            rngs["airspeed"],
-            new_only,
-        )
     step = aircraft.ticks_per_step
     errors = GpsErrors(
         g.model,
@@ -93,16 +101,7 @@ def _sensors(scn: Scenario, rngs: dict, aircraft: Aircraft) -> Navigation:
     receiver = GpsReceiver(noise, per_fix // step, latency // step)
     heading = WhiteSensor(h.sigma_rad, h.bias_rad, rngs["heading"])
     airspeed = WhiteSensor(a.sigma_mps, 0.0, rngs["airspeed"])
-    if nav.estimator != "ekf":
-        return FixNav(receiver, heading, airspeed, new_only)
-    inertial = getattr(aircraft, "inertial_body", None)
-    if inertial is None:
-        raise ScenarioError(
-            f"navigation.estimator: ekf needs an IMU, and {scn.aircraft!r} has none"
-        )
-    period_s = step / scn.sim_hz
-    imu = Imu(nav.imu.noise(), period_s, rngs["imu"])
-    return ekf_block(_design(scn), period_s, receiver, imu, inertial, heading, airspeed)
+    return receiver, heading, airspeed
 
 
 def _design(scn: Scenario) -> EkfDesign:

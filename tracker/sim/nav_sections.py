@@ -14,6 +14,7 @@ from pydantic import Field, ValidationError, model_validator
 from tracker.config import Frozen
 from tracker.navigation import imu
 from tracker.navigation.gps import GAUSS_MARKOV_TAU_S
+from tracker.sim.estimators import ESTIMATORS, SECTIONS, estimator_entry
 from tracker.sim.sections import NoiseSpecModel
 
 LEGACY_NOISE_KEYS = {  # noise.KEY -> (navigation section, key)
@@ -86,7 +87,7 @@ class NavigationSpec(Frozen):
     heading: HeadingSensorSpec = HeadingSensorSpec()
     airspeed: AirspeedSensorSpec = AirspeedSensorSpec()
     imu: ImuSpec = ImuSpec()
-    estimator: Literal["none", "hold", "ekf"] = "none"
+    estimator: str = "none"  # a registered estimator (tracker.sim.estimators)
     ekf: EkfSpec = EkfSpec()
 
     @model_validator(mode="after")
@@ -96,10 +97,12 @@ class NavigationSpec(Frozen):
             for key, default in (("tau_s", GAUSS_MARKOV_TAU_S), ("sigma_white_m", 0.0)):
                 if getattr(self.gps, key) != default:
                     raise ValueError(f"gps.{key}: acts only with gps.model gauss_markov")
-        if self.estimator != "ekf":
-            for key in ("imu", "ekf"):
-                if getattr(self, key) != type(getattr(self, key))():
-                    raise ValueError(f"{key}: acts only with estimator ekf")
+        entry = estimator_entry(self.estimator)  # UnknownName naming the known estimators
+        for key in SECTIONS:
+            section = getattr(self, key)  # the section of that name
+            if key not in entry.sections and section != type(section)():
+                acting = [n for n in ESTIMATORS if key in ESTIMATORS.get(n).sections]
+                raise ValueError(f"{key}: acts only with estimator {' or '.join(acting)}")
         return self
 
 

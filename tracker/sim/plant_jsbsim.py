@@ -1,5 +1,7 @@
-"""The JSBSim aircraft kinds of the registry (``tracker.sim.plants``): an airframe flown by the
-Python autopilot of its profile, trimmed at the pose in the wind.
+"""The JSBSim aircraft kind of the registry (``tracker.sim.kinds``): an airframe flown by an
+autopilot kind (``autopilot.kinds``: the Python loops of its profile, or the airframe's own
+JSBSim autopilot), trimmed at the pose in the wind. Its profile is loaded once, when the
+scenario is validated (``load_scenario_profile``), and the build reads it from the scenario.
 
 The bandwidths the tracking gains are designed from (``gains: auto``) are the LOWEST the
 profile's identified points give over the airspeeds the reference actually uses, V_r from its
@@ -18,23 +20,39 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
+from aircraft.geo import Origin
+from aircraft.jsbsim_load import JSBSimError, check_airframe, held_notices
+from aircraft.trim import TrimError
+from autopilot.kinds import AUTOPILOTS, make_aircraft
+from autopilot.profile import load_profile
 from tracker.laws.base import Envelope
 from tracker.laws.feasibility import reference_demand
 from tracker.messages import PoseMeasurement
+from tracker.sim.errors import ScenarioError
 from tracker.sim.guards import FlightGuard, GuardLimits
 from tracker.sim.plants import Plant
-from tracker.sim.scenario import Scenario, ScenarioError
+
+if TYPE_CHECKING:  # the scenario is validated above this module; only its type is named here
+    from tracker.sim.scenario import Scenario
+
+
+def check_airframe_name(aircraft: str) -> None:
+    """The airframe resolves and its file is readable JSBSim XML (ValueError otherwise)."""
+    try:
+        check_airframe(aircraft)
+    except JSBSimError as exc:
+        raise ValueError(str(exc)) from None
 
 
 def load_scenario_profile(scn: Scenario):
     """The scenario's autopilot profile (its ``profile`` key, else the airframe's own for its
-    ``autopilot``), of the kind that autopilot needs."""
-    from autopilot.profile import load_profile, profile_path
-
-    path = Path(scn.profile) if scn.profile else profile_path(scn.aircraft, scn.autopilot)
+    ``autopilot``), of the kind that autopilot needs; ScenarioError naming ``profile``."""
+    kind = AUTOPILOTS.get(scn.autopilot)
+    path = Path(scn.profile) if scn.profile else kind.profile_path(scn.aircraft)
     if not path.is_file():
         raise ScenarioError(
             f"profile: no {scn.autopilot} autopilot profile for {scn.aircraft!r} ({path})"
@@ -43,7 +61,7 @@ def load_scenario_profile(scn: Scenario):
         prof = load_profile(path)
     except ValueError as exc:
         raise ScenarioError(f"profile: {str(exc).splitlines()[0]}") from None
-    if prof.kind != scn.autopilot:
+    if prof.kind != kind.name:
         raise ScenarioError(
             f"profile: {path} is a profile of kind {prof.kind!r}; autopilot: {scn.autopilot} "
             f"needs one of kind {scn.autopilot!r}"
@@ -89,8 +107,6 @@ def guard_of(prof, period_s: float, terrain_m: float) -> FlightGuard:
 
 def trimmed_start(scn: Scenario, ac, pose: PoseMeasurement, v0_mps: float, seed: int):
     """Trim ``ac`` at the pose in the scenario's wind, then turbulence on: the state."""
-    from aircraft.trim import TrimError
-
     # The steady wind acts from t = 0: the plant keeps it through the trim's run_ic calls
     # (which zero JSBSim's wind) and places the trimmed, air-relative state in it with
     # ground velocity = air + wind (no start-up transient; aircraft/trim.py says why).
@@ -115,13 +131,11 @@ def trimmed_start(scn: Scenario, ac, pose: PoseMeasurement, v0_mps: float, seed:
 
 
 def build_jsbsim(
-    scn: Scenario, pose: PoseMeasurement, v0_mps: float, rng: np.random.Generator, kind: str
+    scn: Scenario, pose: PoseMeasurement, v0_mps: float, rng: np.random.Generator
 ) -> Plant:
-    """A JSBSim airframe flown by the autopilot ``kind`` (``python``: its profile's loops;
-    ``jsbsim``: the airframe's own), trimmed at the pose in the wind. The adapter's notices
-    (an ignored ``<output>``) are said only if it builds (``held_notices``)."""
-    from aircraft.jsbsim_load import held_notices
-
+    """A JSBSim airframe flown by its autopilot kind (``autopilot.kinds``: ``python``, its
+    profile's loops; ``jsbsim``, the airframe's own), trimmed at the pose in the wind. The
+    adapter's notices (an ignored ``<output>``) are said only if it builds (``held_notices``)."""
     with held_notices():
         return _build_jsbsim(scn, pose, v0_mps, rng)
 
@@ -129,11 +143,7 @@ def build_jsbsim(
 def _build_jsbsim(
     scn: Scenario, pose: PoseMeasurement, v0_mps: float, rng: np.random.Generator
 ) -> Plant:
-    from aircraft.geo import Origin
-    from aircraft.jsbsim_load import JSBSimError
-    from autopilot.jsbsim_aircraft import make_aircraft
-
-    prof = load_scenario_profile(scn)
+    prof = scn.autopilot_profile  # loaded once, at validation
     if not prof.identified_points:
         raise ScenarioError(
             "profile: no identified bandwidths (run uavtrack-sim identify --write-profile)"

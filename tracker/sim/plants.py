@@ -1,18 +1,16 @@
-"""The aircraft a scenario flies, from the ``aircraft`` key through one registry.
+"""What an aircraft kind's factory returns (``Plant``), and the kinematic kind's factory.
 
-``kinematic`` is the kinematic aircraft of eqs. (1)-(4) with the scenario's inner loops; any
-other name is a JSBSim airframe (ours, a bundled one, or an aircraft XML path) flown by the
-Python autopilot of its profile, or with ``autopilot: jsbsim`` by the airframe's own JSBSim
-autopilot (``jsbsim_own_autopilot``). Each factory returns a ``Plant``: the aircraft at its start,
-the inner-loop bandwidths the gains are designed from, the default airspeed envelope, the
-guard that stops a diverging flight and, for JSBSim, the trim. Adding a kind of aircraft is one
-factory and one ``PLANTS`` entry.
+A factory (``tracker.sim.kinds``) takes the validated scenario, the initial pose, the initial
+airspeed and the generator of the aircraft's own noise, and returns a ``Plant``: the aircraft
+at its start, the inner-loop bandwidths the gains are designed from, the default airspeed
+envelope, the guard that stops a diverging flight and, for JSBSim, the trim.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -21,7 +19,9 @@ from tracker.laws.base import Envelope
 from tracker.messages import AircraftState, PoseMeasurement
 from tracker.sim.guards import nan_guard
 from tracker.sim.loop import Aircraft, Guard
-from tracker.sim.scenario import Scenario
+
+if TYPE_CHECKING:  # the scenario is validated above this module; only its type is named here
+    from tracker.sim.scenario import Scenario
 
 PAPER_ENVELOPE = Envelope(20.0, 35.0)  # the kinematic aircraft's default: the paper's UAV
 
@@ -40,7 +40,7 @@ class Plant:
     bandwidth_ends: tuple[tuple[float, float, float], ...] = ()
 
 
-PlantFactory = Callable[[Scenario, PoseMeasurement, float, np.random.Generator], Plant]
+PlantFactory = Callable[["Scenario", PoseMeasurement, float, np.random.Generator], Plant]
 
 
 def build_kinematic(
@@ -57,35 +57,3 @@ def build_kinematic(
     s0 = ac.reset(pose.x_m, pose.y_m, pose.psi_rad, v0_mps, scn.altitude_m)
     bw = (k.airspeed_bw_hz, k.heading_bw_hz)
     return Plant(ac, s0, bw, "kinematic inner loops", PAPER_ENVELOPE, nan_guard)
-
-
-def build_jsbsim(
-    scn: Scenario, pose: PoseMeasurement, v0_mps: float, rng: np.random.Generator
-) -> Plant:
-    """A JSBSim airframe with its profile's Python autopilot (``tracker.sim.plant_jsbsim``)."""
-    from tracker.sim.plant_jsbsim import build_jsbsim as build
-
-    return build(scn, pose, v0_mps, rng, "python")
-
-
-def build_jsbsim_own(
-    scn: Scenario, pose: PoseMeasurement, v0_mps: float, rng: np.random.Generator
-) -> Plant:
-    """A JSBSim airframe flown by its own JSBSim autopilot (``autopilot: jsbsim``)."""
-    from tracker.sim.plant_jsbsim import build_jsbsim as build
-
-    return build(scn, pose, v0_mps, rng, "jsbsim")
-
-
-PLANTS: dict[str, PlantFactory] = {
-    "kinematic": build_kinematic,
-    "jsbsim_own_autopilot": build_jsbsim_own,
-}
-
-
-def plant_factory(scn: Scenario) -> PlantFactory:
-    """The factory of the scenario's aircraft: a registered kind (``kinematic``, or a JSBSim
-    airframe with ``autopilot: jsbsim``), else a JSBSim airframe with the Python autopilot."""
-    if scn.aircraft == "kinematic":
-        return PLANTS["kinematic"]
-    return PLANTS["jsbsim_own_autopilot"] if scn.autopilot == "jsbsim" else build_jsbsim

@@ -1,9 +1,13 @@
-"""The blocks a scenario selects by name: tracking laws (``tracker.law``).
+"""The tracking laws a scenario selects by name (``tracker.law``): one ``LawEntry`` each.
 
-Adding a law is one module under ``tracker/laws/`` and one ``register_law`` line here: its
+Adding a law is one module under ``tracker/laws/`` and one ``register_law`` call here: its
 name, the pydantic model of its own parameters (validated with the scenario: unknown keys are
-errors), and a factory from those parameters and the run's ``LawContext`` (the designed
-gains, the envelope, the identified bandwidths) to the law object.
+errors), a factory from those parameters and the run's ``LawContext`` (the designed gains, the
+envelope, the identified bandwidths) to the law object, and what the law declares: whether it
+commands bank (``needs_bank``), whether Proposition 2's exponential bound holds for it
+(``prop2_bound``), what it does when the envelope clips its speed (``saturation_note``).
+A law from another package registers through the entry-point group ``uavtrack_sim.laws``
+(``tracker.plugins``; docs/guide/extending.md).
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ from tracker.laws.low2010_wind import Low2010Wind
 from tracker.laws.npfg import NpfgParams, make_npfg
 from tracker.laws.path import ReferencePath
 from tracker.laws.vector_field import VectorFieldParams, make_vector_field
+from tracker.plugins import Registry
 from tracker.units import HZ_TO_RADPS
 
 
@@ -44,25 +49,32 @@ class LawContext:
             raise ValueError(f"tracker.law: {law} follows the reference path, and none was given")
         return self.path
 
-    def needs_bank(self, law: str) -> None:
-        """A law that commands bank needs an aircraft with a bank loop (JSBSim + autopilot)."""
-        if self.bank_limit_rad is None:
-            raise ValueError(
-                f"tracker.law: {law} commands bank; this aircraft has no bank command "
-                "(the kinematic aircraft flies heading commands only)"
-            )
-
 
 @dataclass(frozen=True)
 class LawEntry:
+    """A law as the registry knows it: its name, its own keys under ``tracker.law``, its
+    factory, a one-line summary (catalogue, error messages), and what it declares."""
+
     name: str
     params: type[Frozen]  # the law's own keys under tracker.law
     make: Callable[[Frozen, LawContext], TrackingLaw]
-    summary: str  # one line for the README's catalogue and error messages
+    summary: str
     turn_rate_feedforward: bool = True  # reads tracker.turn_rate_feedforward (else: no effect)
+    needs_bank: bool = False  # commands bank: needs an aircraft with a bank loop
+    prop2_bound: bool = False  # its error obeys Proposition 2's bound ||chi0|| exp(-k t)
+    saturation_note: str = ""  # what it does when the envelope clips its speed (events)
+
+    def build(self, params: Frozen, ctx: LawContext) -> TrackingLaw:
+        """The law, checked against what the aircraft offers (a bank command)."""
+        if self.needs_bank and ctx.bank_limit_rad is None:
+            raise ValueError(
+                f"tracker.law: {self.name} commands bank; this aircraft has no bank command "
+                "(the kinematic aircraft flies heading commands only)"
+            )
+        return self.make(params, ctx)
 
 
-LAWS: dict[str, LawEntry] = {}
+LAWS: Registry[LawEntry] = Registry("law", LawEntry, "uavtrack_sim.laws")
 
 
 def register_law(
@@ -71,21 +83,23 @@ def register_law(
     make: Callable[[Frozen, LawContext], TrackingLaw],
     summary: str,
     turn_rate_feedforward: bool = True,
-) -> None:
+    *,
+    needs_bank: bool = False,
+    prop2_bound: bool = False,
+    saturation_note: str = "",
+) -> LawEntry:
     """Make a law selectable as ``tracker.law: NAME`` (or ``{kind: NAME, ...params}``).
     ``turn_rate_feedforward``: whether the law reads ``tracker.turn_rate_feedforward`` (a law
     that commands bank has its own curvature term, or none, and says so with False)."""
-    if name in LAWS:
-        raise ValueError(f"a law named {name!r} is registered already")
-    LAWS[name] = LawEntry(name, params, make, summary, turn_rate_feedforward)
+    entry = LawEntry(
+        name, params, make, summary, turn_rate_feedforward, needs_bank, prop2_bound, saturation_note
+    )
+    return LAWS.register(entry)
 
 
 def law_entry(name: str) -> LawEntry:
-    """The registered law ``name``; ValueError listing the known ones otherwise."""
-    try:
-        return LAWS[name]
-    except KeyError:
-        raise ValueError(f"unknown law {name!r}; known laws: {', '.join(sorted(LAWS))}") from None
+    """The registered law ``name``; ValueError (``UnknownName``) listing the known ones."""
+    return LAWS.get(name)
 
 
 class Low2010Params(Frozen):
@@ -102,6 +116,7 @@ register_law(
     Low2010Params,
     _make_low2010,
     "Low (2010) eqs. (8), (22)-(23): V_c = k_x x_e + V_r cos psi_e, psi_c = psi_r + atan(k_y y_e)",
+    prop2_bound=True,
 )
 
 
@@ -121,17 +136,17 @@ register_law(
     _make_low2010_wind,
     "eqs. (22)-(23) in the ground frame (course, ground speed) through the wind triangle with "
     "the wind estimate; the envelope holds the path first (our extension)",
+    prop2_bound=True,
+    saturation_note=Low2010Wind.saturation_note,
 )
 
 
 def _make_l1(p: Frozen, ctx: LawContext) -> TrackingLaw:
-    ctx.needs_bank("l1")
     d = ctx.design
     return make_l1(p, ctx.the_path("l1"), ctx.envelope, d.lateral_bw_radps, d.kx)
 
 
 def _make_npfg(p: Frozen, ctx: LawContext) -> TrackingLaw:
-    ctx.needs_bank("npfg")
     d, b_psi = ctx.design, HZ_TO_RADPS * ctx.bandwidths_hz[1]
     return make_npfg(p, ctx.the_path("npfg"), ctx.envelope, d.lateral_bw_radps, d.kx, b_psi)
 
@@ -143,7 +158,6 @@ def _make_vector_field(p: Frozen, ctx: LawContext) -> TrackingLaw:
 
 
 def _make_kanayama(p: Frozen, ctx: LawContext) -> TrackingLaw:
-    ctx.needs_bank("kanayama")
     return make_kanayama(p, ctx.envelope, ctx.design.ky, ctx.design.kx)
 
 
@@ -154,6 +168,7 @@ register_law(
     "Park, Deyst and How (2004), as ArduPilot's AP_L1_Control: a = 4 zeta^2 V_g^2 sin(eta) / L1,"
     " L1 = zeta P V_g / pi, bank = atan(a / g), on the reference path",
     turn_rate_feedforward=False,
+    needs_bank=True,
 )
 register_law(
     "npfg",
@@ -162,6 +177,7 @@ register_law(
     "Stastny and Siegwart (2019), as PX4's npfg: look-ahead bearing inside the track-error bound,"
     " wind-triangle feasibility, curvature feed-forward, bank = atan(a / g)",
     turn_rate_feedforward=False,
+    needs_bank=True,
 )
 register_law(
     "vector_field",
@@ -177,4 +193,5 @@ register_law(
     "Kanayama et al. (1990): v = V_r cos th_e + k_x x_e, omega = omega_r + V_r (k_y y_e"
     " + k_psi sin th_e), on the ground track",
     turn_rate_feedforward=False,
+    needs_bank=True,
 )

@@ -3,6 +3,9 @@
 Units are in the key names; degrees only where a key ends in ``_deg``. Every rate must be an
 integer division of the sim rate, and f_s a natural multiple of f_c (eq. 29): checked at load.
 A malformed scenario raises ``ScenarioError`` with one line naming the key and the reason.
+The aircraft's kind (``tracker.sim.kinds``) says which keys act on it and how its name is
+checked; a kind that flies an autopilot has its profile loaded here, once, and the build reads
+it (``Scenario.autopilot_profile``).
 """
 
 from __future__ import annotations
@@ -11,26 +14,29 @@ import re
 from pathlib import Path
 
 import yaml
-from pydantic import Field, ValidationError, field_validator, model_validator
+from pydantic import Field, PrivateAttr, ValidationError, field_validator, model_validator
 
 from aircraft import DEFAULT_AIRCRAFT
+from autopilot.kinds import AUTOPILOTS
 from tracker.config import (
     Frozen,
     dump_yaml,
     first_error,
     load_yaml,
-    one_line,
     read_config_mapping,
 )
+from tracker.plugins import resolve
 from tracker.rates import Rates, integer_ratio
 from tracker.reference.generator import Segment
 from tracker.sim.dispersions import MonteCarloSpec
+from tracker.sim.errors import ScenarioError
+from tracker.sim.estimators import estimator_entry
+from tracker.sim.kinds import KIND_KEYS, aircraft_kind
 from tracker.sim.nav_sections import NavigationSpec, merge_legacy_noise
 from tracker.sim.sections import (
     ALTITUDE_MAX_M,
     MAX_DURATION_S,
     MAX_RATE_HZ,
-    AutopilotKind,
     InitialSpec,
     KinematicSpec,
     LogSpec,
@@ -48,19 +54,12 @@ MAX_SAMPLES = 2_000_000  # duration_s * fc_hz or fs_hz: the samples held in memo
 MAX_SEED = 2**53  # exact in JSON and in a float
 
 
-class ScenarioError(ValueError):
-    """A malformed scenario: ``str()`` is one line naming the key and the reason."""
-
-    def __init__(self, message: str) -> None:
-        super().__init__(one_line(message))
-
-
 class Scenario(Frozen):
     name: str = Field("scenario", min_length=1, max_length=200)  # titles figures and tables
     description: str = Field("", max_length=10_000)
-    aircraft: str = DEFAULT_AIRCRAFT  # ours, a bundled JSBSim name, an .xml path, or "kinematic"
+    aircraft: str = DEFAULT_AIRCRAFT  # a registered kind (kinematic) or a JSBSim airframe
     profile: str | None = None  # autopilot profile YAML; default: the airframe's own
-    autopilot: AutopilotKind = "python"  # who flies the inner loops (sections.AutopilotKind)
+    autopilot: str = "python"  # who flies a JSBSim airframe's inner loops (autopilot.kinds)
     kinematic: KinematicSpec = KinematicSpec()
     origin: OriginSpec = OriginSpec()
     sim_hz: float = Field(120.0, gt=0, le=MAX_RATE_HZ)
@@ -77,6 +76,7 @@ class Scenario(Frozen):
     metrics: MetricsSpec = MetricsSpec()
     log: LogSpec = LogSpec()
     montecarlo: MonteCarloSpec | None = None  # used by `uavtrack-sim batch` only
+    _profile: object = PrivateAttr(None)  # the aircraft kind's autopilot profile, loaded once
 
     @model_validator(mode="before")
     @classmethod
@@ -93,15 +93,17 @@ class Scenario(Frozen):
     @field_validator("aircraft")
     @classmethod
     def _known_aircraft(cls, v: str) -> str:
-        """A JSBSim airframe must resolve and its file be readable XML, at load (so ``batch``
-        refuses it before any run)."""
-        if v != "kinematic":
-            from aircraft.jsbsim_load import JSBSimError, check_airframe
+        """A name its kind accepts (a JSBSim airframe resolves and its file is readable XML),
+        at load (so ``batch`` refuses it before any run)."""
+        kind = aircraft_kind(v)
+        if kind.check_name is not None:
+            resolve(kind.check_name)(v)
+        return v
 
-            try:
-                check_airframe(v)
-            except JSBSimError as exc:
-                raise ValueError(str(exc)) from None
+    @field_validator("autopilot")
+    @classmethod
+    def _known_autopilot(cls, v: str) -> str:
+        AUTOPILOTS.get(v)  # UnknownName (a ValueError) naming the known kinds
         return v
 
     @model_validator(mode="after")
@@ -144,36 +146,52 @@ class Scenario(Frozen):
                 raise ValueError(f"{what} is {n:.3g}, above the limit {limit:.3g}")
 
     def _only_where_it_acts(self) -> None:
-        """A key that cannot act on this aircraft is refused, not silently ignored (default
-        values pass, so a resolved scenario loads again)."""
-        kinematic = self.aircraft == "kinematic"
-        unused = (
-            (kinematic and self.turbulence.severity > 0, "turbulence.severity", "JSBSim only"),
-            (
-                kinematic and self.wind.down_mps != 0.0,
-                "wind.down_mps",
-                "the kinematic aircraft holds its altitude exactly, so a vertical wind cannot act",
-            ),
-            (kinematic and self.profile is not None, "profile", "JSBSim aircraft only"),
-            (kinematic and self.autopilot != "python", "autopilot", "JSBSim aircraft only"),
-            (kinematic and self.origin != OriginSpec(), "origin", "JSBSim aircraft only"),
-            (
-                not kinematic and self.kinematic != KinematicSpec(),
-                "kinematic",
-                "applies to aircraft: kinematic only",
-            ),
-        )
-        for refused, key, why in unused:
-            if refused:
-                raise ValueError(f"{key}: has no effect on aircraft {self.aircraft!r} ({why})")
-        if self.navigation.estimator == "ekf" and self.tracker.wind_estimate not in (
+        """A key that cannot act on this aircraft's kind is refused, not silently ignored
+        (default values pass, so a resolved scenario loads again)."""
+        kind = aircraft_kind(self.aircraft)
+        for key, needs in KIND_KEYS.items():
+            if key not in kind.acts_on and self._given(key):
+                raise ValueError(
+                    f"{key}: has no effect on aircraft {self.aircraft!r} (it needs {needs})"
+                )
+        estimator = estimator_entry(self.navigation.estimator)
+        if estimator.needs_imu and not kind.has_imu:
+            raise ValueError(
+                f"navigation.estimator: {estimator.name} needs an IMU, and aircraft "
+                f"{self.aircraft!r} has none"
+            )
+        if estimator.estimates_wind and self.tracker.wind_estimate not in (
             "truth",
             WindEstimateSpec(),
         ):
             raise ValueError(
-                "tracker.wind_estimate: has no effect with navigation.estimator ekf, which "
-                "estimates the wind itself (only truth replaces its estimate)"
+                f"tracker.wind_estimate: has no effect with navigation.estimator "
+                f"{estimator.name}, which estimates the wind itself (only truth replaces its "
+                "estimate)"
             )
+
+    def _given(self, dotted: str) -> bool:
+        """Whether the key ``a.b`` holds anything but its default."""
+        model, value = type(self), self
+        for part in dotted.split("."):
+            default = model.model_fields[part].get_default(call_default_factory=True)
+            value = getattr(value, part)  # a key's path through the sections, not a probe
+            model = type(value)
+        return value != default
+
+    @model_validator(mode="after")
+    def _load_profile(self) -> Scenario:
+        """The autopilot profile of a kind that flies one, loaded once (ScenarioError naming
+        ``profile``), after everything else is valid."""
+        kind = aircraft_kind(self.aircraft)
+        if kind.load_profile is not None:
+            self._profile = resolve(kind.load_profile)(self)
+        return self
+
+    @property
+    def autopilot_profile(self):
+        """The profile the aircraft's autopilot flies (None: its kind flies none)."""
+        return self._profile
 
     @property
     def rates(self) -> Rates:
@@ -254,11 +272,4 @@ def load_scenario(path: str | Path, overrides: list[tuple[str, object]] = ()) ->
         raise ScenarioError(f"{path}: {first_error(exc)}") from None
     except RecursionError:
         raise ScenarioError(f"{path}: nested too deeply to be a scenario") from None
-    if scn.aircraft != "kinematic":  # its profile loads, here: a batch refuses it whole
-        from tracker.sim.plant_jsbsim import load_scenario_profile
-
-        try:
-            load_scenario_profile(scn)
-        except ScenarioError as exc:
-            raise ScenarioError(f"{path}: {exc}") from None
     return scn

@@ -15,11 +15,6 @@ from tracker.config import AIRSPEED_MAX_MPS, EnvelopeSpec, Frozen
 from tracker.reference.generator import Segment
 from tracker.sim.registry import law_entry
 
-# Who flies a JSBSim airframe's inner loops: ``python`` (the profile's PID loops, ours) or
-# ``jsbsim`` (the airframe's own JSBSim autopilot, where it ships one: its heading and
-# altitude holds, Python closing only the airspeed loop; needs a ``kind: jsbsim`` profile).
-AutopilotKind = Literal["python", "jsbsim"]
-
 # The ranges of the physical quantities (README, Scenario format), each with its reason:
 MAX_DURATION_S = 36_000.0  # 10 h: the metrics and the reference path are held in memory
 MAX_RATE_HZ = 1000.0  # JSBSim's default step is 120 Hz; beyond 1 kHz only the cost grows

@@ -1,0 +1,32 @@
+"""Reading one row of ``results.sqlite`` as the reports see it: a metric as a finite float
+(or None), the tracking verdict (or "none").
+
+Rows may hold anything a run could leave: no metrics (a run that failed before flying), NaN
+metrics (a run stopped before t_settle_s), missing keys. ``tracker.batch.report``,
+``tracker.batch.sweep`` and ``tracker.batch.compare`` all read rows through these helpers.
+"""
+
+from __future__ import annotations
+
+import math
+
+
+def finite(x) -> float | None:
+    """``x`` as a float when it is a finite number (not a bool), else None."""
+    if isinstance(x, bool) or not isinstance(x, int | float):
+        return None
+    return float(x) if math.isfinite(x) else None
+
+
+def metric(row: dict, name: str) -> float | None:
+    """The row's metric ``name`` when it is a finite number, else None."""
+    m = row.get("metrics")
+    return finite(m.get(name)) if isinstance(m, dict) else None
+
+
+def verdict(row: dict) -> str:
+    """The row's tracking verdict ("none" when the run has none)."""
+    v = row.get("tracking")
+    if v is None and isinstance(row.get("metrics"), dict):
+        v = row["metrics"].get("tracking")
+    return v if isinstance(v, str) else "none"

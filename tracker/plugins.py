@@ -1,0 +1,147 @@
+"""One registry of named entries per kind of block (laws, estimators, aircraft kinds, autopilot
+kinds), open to other packages through entry points, the Gymnasium and pytest habit.
+
+A registry maps a name to an entry (a frozen dataclass that declares what the block needs and
+offers, and how to make it). The package registers its own entries when the registry's module
+is imported; a plug-in distribution declares its entries in its ``pyproject.toml``::
+
+    [project.entry-points."uavtrack_sim.laws"]
+    pure_pursuit = "plugin_law:ENTRY"
+
+and the registry loads them on first use (``importlib.metadata``): each entry point must load
+to an entry of the registry's type (or a callable returning one) named as its entry point. A
+plug-in that fails to import, loads to something else, or takes a name already registered is a
+``PluginError`` naming the distribution and the entry point.
+"""
+
+from __future__ import annotations
+
+import difflib
+import importlib
+from collections.abc import Iterator
+from importlib.metadata import EntryPoint, entry_points
+from typing import Any, Generic, TypeVar
+
+E = TypeVar("E")
+
+
+class PluginError(RuntimeError):
+    """A plug-in that cannot be used: ``str()`` is one line naming its distribution, its entry
+    point and the reason."""
+
+
+class UnknownName(ValueError):
+    """A name no entry of the registry has: ``str()`` names the known ones (and the nearest)."""
+
+
+def resolve(ref: Any) -> Any:
+    """An entry's reference to code: ``"package.module:name"`` is imported now (as Gymnasium's
+    ``entry_point`` strings: an entry whose code pulls in JSBSim or scipy costs nothing until
+    a flight uses it), anything else is returned as it is."""
+    if not isinstance(ref, str):
+        return ref
+    module, _, name = ref.partition(":")
+    obj = importlib.import_module(module)
+    for part in name.split(".") if name else ():
+        obj = getattr(obj, part)  # the attribute path of a "module:name" reference
+    return obj
+
+
+def did_you_mean(name: str, known: list[str]) -> str:
+    """``"; did you mean X?"`` for the nearest of ``known`` (difflib), else ``""``."""
+    near = difflib.get_close_matches(name, known, n=1)
+    return f"; did you mean {near[0]!r}?" if near else ""
+
+
+class Registry(Generic[E]):
+    """Named entries of one type; ``group``: the entry-point group plug-ins register in (None:
+    the package's own entries only). ``what`` names an entry in messages ("law")."""
+
+    def __init__(self, what: str, entry_type: type, group: str | None = None) -> None:
+        self.what, self.entry_type, self.group = what, entry_type, group
+        self._entries: dict[str, E] = {}
+        self._origin: dict[str, str] = {}  # name -> who registered it
+        self._plugins_loaded = group is None
+
+    def register(self, entry: E, origin: str = "uavtrack-sim") -> E:
+        """Add ``entry`` under its ``name``; ValueError if the name is taken."""
+        if not isinstance(entry, self.entry_type):
+            raise TypeError(f"a {self.what} entry must be a {self.entry_type.__name__}")
+        name = entry.name
+        if name in self._entries:
+            raise ValueError(
+                f"a {self.what} named {name!r} is registered already (by {self._origin[name]})"
+            )
+        self._entries[name] = entry
+        self._origin[name] = origin
+        return entry
+
+    def __delitem__(self, name: str) -> None:
+        """Remove ``name`` (a test's temporary entry)."""
+        del self._entries[name]
+        del self._origin[name]
+
+    def get(self, name: str) -> E:
+        """The entry ``name``; UnknownName listing the known ones otherwise."""
+        self._load_plugins()
+        try:
+            return self._entries[name]
+        except KeyError:
+            known = sorted(self._entries)
+            raise UnknownName(
+                f"unknown {self.what} {name!r}{did_you_mean(name, known)} "
+                f"(known: {', '.join(known)})"
+            ) from None
+
+    def __contains__(self, name: object) -> bool:
+        self._load_plugins()
+        return name in self._entries
+
+    def __iter__(self) -> Iterator[str]:
+        self._load_plugins()
+        return iter(list(self._entries))
+
+    def __len__(self) -> int:
+        self._load_plugins()
+        return len(self._entries)
+
+    def names(self) -> list[str]:
+        """The registered names, the package's first, in registration order."""
+        return list(self)
+
+    def origin(self, name: str) -> str:
+        """Who registered ``name``: "uavtrack-sim" or the plug-in's distribution."""
+        self._load_plugins()
+        return self._origin[name]
+
+    def _load_plugins(self) -> None:
+        """Load the group's entry points, once, on first use."""
+        if self._plugins_loaded:
+            return
+        self._plugins_loaded = True  # a failing plug-in is reported once, not on every lookup
+        for ep in sorted(entry_points(group=self.group), key=lambda e: e.name):
+            self.register(self._load(ep), _dist(ep))
+
+    def _load(self, ep: EntryPoint) -> E:
+        where = f"plug-in {_dist(ep)}: entry point {ep.name!r} in {self.group}"
+        try:
+            obj = ep.load()
+            entry = obj() if callable(obj) and not isinstance(obj, self.entry_type) else obj
+        except Exception as exc:  # noqa: BLE001  (any failure of foreign code is the plug-in's)
+            raise PluginError(f"{where} failed to load: {type(exc).__name__}: {exc}") from exc
+        if not isinstance(entry, self.entry_type):
+            raise PluginError(
+                f"{where} loads {type(entry).__name__}, not a {self.entry_type.__name__}"
+            )
+        if entry.name != ep.name:
+            raise PluginError(f"{where} registers the name {entry.name!r}; the two must match")
+        if entry.name in self._entries:
+            raise PluginError(
+                f"{where} clashes with the {self.what} {entry.name!r} registered by "
+                f"{self._origin[entry.name]}"
+            )
+        return entry
+
+
+def _dist(ep: EntryPoint) -> str:
+    return ep.dist.name if ep.dist is not None else "(unknown distribution)"
