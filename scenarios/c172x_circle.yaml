@@ -19,5 +19,5 @@ tracker:
   gains: auto
   fc_hz: 5
   turn_rate_feedforward: true
-noise: {sigma_x_m: 3.0, sigma_y_m: 3.0, sigma_psi_rad: 0.1}
+navigation: {gps: {sigma_x_m: 3.0, sigma_y_m: 3.0}, heading: {sigma_rad: 0.1}}
 t_settle_s: 100

@@ -3,7 +3,7 @@
 # here wrote; Python supplies the airspeed loop it lacks. The turn-rate feedforward reaches it
 # as a heading lead (its heading hold commands a bank equal to the heading error). Its
 # identified bandwidths (aircraft/models/c172x/own_autopilot.yaml) design the gains. At
-# 52 m/s (JSBSim's own trim speed for the c172x in issue 16) rather than c172x_circle's 46:
+# 52 m/s (JSBSim's own trim speed for the c172x) rather than c172x_circle's 46:
 # its altitude hold limit-cycles on the elevator's free play and trades height for speed,
 # less so faster (rms 7.6 m at 46 m/s, 6.2 m at 52).
 name: c172x_own_autopilot
@@ -24,5 +24,5 @@ tracker:
   gains: auto
   fc_hz: 5
   turn_rate_feedforward: true
-noise: {sigma_x_m: 3.0, sigma_y_m: 3.0, sigma_psi_rad: 0.1}
+navigation: {gps: {sigma_x_m: 3.0, sigma_y_m: 3.0}, heading: {sigma_rad: 0.1}}
 t_settle_s: 100

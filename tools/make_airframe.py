@@ -311,7 +311,7 @@ HEADER = """<!--
       then holds +ixz), and as +integral(x z dm) under "false" (the tensor holds -ixz); the
       structural frame (x aft, z up) gives x z the same sign as the body frame. So we say
       negated_crossproduct_inertia="false" and enter ixz = +0.1204: the tensor holds -0.1204,
-      as the book's. (Until issue 12 the file said "true" with +0.1204: Jxz = -0.1204 in the
+      as the book's. (An earlier version of the file said "true" with +0.1204: Jxz = -0.1204 in the
       book's convention, which turned the favourable yaw from aileron into adverse yaw.)
     Drag: the book's nonlinear drag, eq. (4.11), C_D = C_D_p + (C_L0 + C_La alpha)^2/(pi e AR)
       with e = 0.9 and the parasitic term C_D_p taken as the set's C_D0 = 0.043 (the set's own

@@ -1,4 +1,4 @@
-"""Where a command writes: checked before anything is created (issue 14).
+"""Where a command writes: checked before anything is created.
 
 ``check_out_dir`` refuses, with one line naming the flag and the path, an output that is a
 file, lies below a file, or whose nearest existing folder is not writable; it creates nothing,

@@ -22,12 +22,14 @@ from collections.abc import Iterator
 from importlib.metadata import EntryPoint, entry_points
 from typing import Any, Generic, TypeVar
 
+from tracker.errors import UserError
+
 E = TypeVar("E")
 
 
-class PluginError(RuntimeError):
+class PluginError(UserError):
     """A plug-in that cannot be used: ``str()`` is one line naming its distribution, its entry
-    point and the reason."""
+    point and the reason (the CLI prints it and exits 2)."""
 
 
 class UnknownName(ValueError):

@@ -1,4 +1,4 @@
-"""Bad input to ``batch``, ``compare`` and ``report`` (issue 14, classes 4 and 9): exit 2, one
+"""Bad input to ``batch``, ``compare`` and ``report``: exit 2, one
 line on stderr naming the flag, key or file, no traceback, and nothing created: no output
 folder, no results.sqlite, no lock; a database that ``report`` (or a resume) refuses is left
 byte for byte and mtime as it was.

@@ -1,6 +1,6 @@
 """Bad arguments of the single-shot commands (``design``, ``trim``, ``modes``, ``identify``,
 ``tune``, ``bench``) get one line naming the flag or the file and exit 2, before any work and
-with nothing written (issue 14, class 2): the table below, through the real CLI in this
+with nothing written: the table below, through the real CLI in this
 process (``cli_here``)."""
 
 from __future__ import annotations

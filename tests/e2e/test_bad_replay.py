@@ -1,4 +1,4 @@
-"""``replay`` on damaged, foreign and missing logs (issue 14, class 8, and --rrd of class 2).
+"""``replay`` on damaged, foreign and missing logs.
 
 A damaged log (cut at a random byte, a bit flipped in a chunk) replays every message that can
 be read, says on ONE stderr line what was skipped and exits 0; a log with nothing readable, a

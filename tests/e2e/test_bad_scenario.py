@@ -1,5 +1,5 @@
-"""Bad scenarios get one line and exit 2, naming the key or the file, and nothing is written
-(issue 14, classes 1, 2, 3, 11 and 12a): the table of cases below, run through the real CLI
+"""Bad scenarios get one line and exit 2, naming the key or the file, and nothing is written:
+the table of cases below, run through the real CLI
 in this process (``cli_here``). Each range a key gained has a case just outside it here and
 one just inside it in ``test_GIVEN_a_value_just_inside_its_range_WHEN_loaded_THEN_it_loads``.
 
@@ -28,9 +28,14 @@ SHORT = ("duration_s=3", "t_settle_s=1", "trajectory.segments.0.duration_s=3")
 # (id, scenario, --set overrides, words the one line must name)
 SET_CASES = [
     ("sigma-inf", KIN, ["navigation.gps.sigma_x_m=.inf"], ["navigation.gps.sigma_x_m"]),
-    ("noise-bias-inf", KIN, ["noise.bias_x_m=.inf"], ["noise.bias_x_m"]),
-    ("noise-bias-nan", KIN, ["noise.bias_y_m=.nan"], ["noise.bias_y_m"]),
-    ("noise-sigma-psi-inf", KIN, ["noise.sigma_psi_rad=.inf"], ["noise.sigma_psi_rad"]),
+    ("gps-bias-inf", KIN, ["navigation.gps.bias_x_m=.inf"], ["navigation.gps.bias_x_m"]),
+    ("gps-bias-nan", KIN, ["navigation.gps.bias_y_m=.nan"], ["navigation.gps.bias_y_m"]),
+    (
+        "heading-sigma-inf",
+        KIN,
+        ["navigation.heading.sigma_rad=.inf"],
+        ["navigation.heading.sigma_rad"],
+    ),
     ("gps-bias-nan", KIN, ["navigation.gps.bias_x_m=.nan"], ["navigation.gps.bias_x_m"]),
     ("kx-inf", KIN, ["tracker.gains.k_x=.inf"], ["tracker.gains.k_x"]),
     ("kx-huge", KIN, ["tracker.gains.k_x=1e6"], ["tracker.gains.k_x"]),

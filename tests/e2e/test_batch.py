@@ -26,7 +26,7 @@ KIN = {
     "initial": {"tracking_error": {"x_e_m": 20.0, "y_e_m": 20.0, "psi_e_rad": 0.1}},
     "trajectory": {"segments": [{"duration_s": 60, "v_r_mps": 25.0, "omega_r_radps": 0.05}]},
     "tracker": {"gains": "auto"},
-    "noise": {"sigma_x_m": 3.0, "sigma_y_m": 3.0, "sigma_psi_rad": 0.1},
+    "navigation": {"gps": {"sigma_x_m": 3.0, "sigma_y_m": 3.0}, "heading": {"sigma_rad": 0.1}},
     "t_settle_s": 30,
     "montecarlo": {
         "runs": 6,

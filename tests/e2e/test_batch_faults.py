@@ -1,4 +1,4 @@
-"""Faults of a batch with real processes and real signals (issue 14, classes 5, 6, 7): two
+"""Faults of a batch with real processes and real signals: two
 batches into one folder, a worker SIGKILLed mid-run, the batch itself SIGKILLed or Ctrl-C'd.
 Process trees are read from /proc (Linux). Also: a run's own log folder that cannot be made,
 a resume through another spelling of the scenario's path, a full disk (a tmpfs).

@@ -1,4 +1,4 @@
-"""``batch --scheduler tls://...`` on a real TLS Dask cluster (issue 14, class 12b): the
+"""``batch --scheduler tls://...`` on a real TLS Dask cluster: the
 certificates are made here with the ``openssl`` command; the batch flies with the cluster's
 CA and a client certificate it signed, and is refused (one line, exit 2, nothing created)
 without certificates or with a certificate from another CA."""

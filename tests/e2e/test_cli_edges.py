@@ -1,4 +1,4 @@
-"""The edges an adversarial review found (issue 14): a stdout that cannot take the output, a
+"""The edges an adversarial review found: a stdout that cannot take the output, a
 current folder that is gone, no arguments at all, numbers in range that cannot be computed
 with, a figure format matplotlib lacks, and tune told to write over the airframe it reads."""
 

@@ -1,4 +1,4 @@
-"""A flight whose console fails (issue 14, V1): stderr or stdout closed, on a full disk
+"""A flight whose console fails: stderr or stdout closed, on a full disk
 (/dev/full) or a pipe whose reader is gone. The progress bar, the table and the verdict are
 only text: none of them may end the flight, which still exits 0 with its summary.json, a
 finalised run.mcap and fig5.png. Real processes: ``uavtrack-sim run`` in its own interpreter

@@ -1,4 +1,4 @@
-"""A flight on a full disk (issue 14, V2): a tiny tmpfs in a private mount namespace
+"""A flight on a full disk: a tiny tmpfs in a private mount namespace
 (``unshare -m``, as root), so the real MCAP writer, summary.json and the real fig5 process
 meet ENOSPC at whatever point the size allows. Whatever was not written is named in ONE
 stderr line, the exit status is 1, no process prints a traceback, and no empty or half file

@@ -1,4 +1,4 @@
-"""Faults of a flight's machinery and its output folder (issue 14, classes 2, 6 and 10; H1).
+"""Faults of a flight's machinery and its output folder.
 
 Real processes throughout: the flight is ``uavtrack-sim run`` in its own interpreter, the MCAP
 writer is its real ``tracker.log.sink`` child, found by pid in /proc and killed there; the

@@ -1,4 +1,4 @@
-"""Property-based fuzz of the scenario loader (issue 14): random mutations of the shipped
+"""Property-based fuzz of the scenario loader: random mutations of the shipped
 scenarios never produce a traceback; each either loads and flies or is refused with one line.
 
 A mutation picks one node of a shipped scenario (a leaf, a section, a list item) and replaces

@@ -1,5 +1,5 @@
-"""Navigation end to end (issue 17): ``none`` and ``white`` leave today's logs as they were,
-bit for bit; the two code paths of the GPS agree; the EKF meets the issue's floors on JSBSim;
+"""Navigation end to end: ``none`` and ``white`` leave today's logs as they were,
+bit for bit; the EKF meets its accuracy floors on JSBSim;
 with a Gauss-Markov GPS the true error is the GPS's own wander, and the filter says so; and
 through the capture from the paper's initial error its heading is as uncertain as it says."""
 
@@ -11,29 +11,22 @@ import pytest
 from scipy.stats import chi2
 
 from tests.helpers.paths import ROOT
-from tests.helpers.scenarios import KINEMATIC, scenario
 from tracker.angles import wrap_pi
 from tracker.flight.run import run_scenario
 from tracker.log.reader import columns, raw_payloads
 from tracker.log.schema import NAVIGATION_FIELDS
-from tracker.navigation.gps import GpsErrors, GpsNoise, GpsReceiver
-from tracker.navigation.raw import FixNav
-from tracker.navigation.sensors import WhiteSensor, split_seed
-from tracker.navigation.wind import WindEstimator
-from tracker.sim.build import NOISE_SOURCES, build
-from tracker.sim.metrics import Recorder
 from tracker.sim.scenario import load_scenario
 
-# sha256 of the /tracker payloads flown at main 6d39bd9, before issue 17 (the same machine's
-# JSBSim wheel: a different JSBSim build may round differently)
+# sha256 of the /tracker payloads flown at main 6d39bd9, before the estimators were added
+# (the same machine's JSBSim wheel: a different JSBSim build may round differently)
 MAIN_TRACKER_SHA256 = {
     "circle_kinematic": "31c375daab82797f4a946bce7092f8a132eebcf2aa62373fbff4e16828dd8c15",
     "straight_line": "499db2579919a12d20d85142c7af68bb21ad9785f577544ddca175b0b8f4ef05",
-    # low2010_auto, kinematic, 100 s, noise.gps_hz 1: today's hold (now estimator hold)
+    # low2010_auto, kinematic, 100 s, navigation.gps.rate_hz 1: the's hold (now estimator hold)
     "hold_1hz": "3f8b59f385136ea0f08ba99393de17fb3fafa820a98a2820b9c198a9cdf6e5ca",
 }
 HOLD_1HZ = [
-    ("noise.gps_hz", 1.0),
+    ("navigation.gps.rate_hz", 1.0),
     ("aircraft", "kinematic"),
     ("duration_s", 100),
     ("t_settle_s", 50),
@@ -59,46 +52,12 @@ def test_none_and_white_reproduce_the_logs_of_main_bit_for_bit(tmp_path, name):
     assert tracker_sha256(tmp_path, scn) == MAIN_TRACKER_SHA256[name]
 
 
-def test_the_step_clock_gps_gives_the_pose_sensors_numbers():
-    """White fixes every other control sample without latency: the cheap path (PoseSensor at
-    the control samples) and the general one (FixNav on the aircraft steps) are the same."""
-    changes = {
-        "noise.sigma_x_m": 3.0,
-        "noise.sigma_psi_rad": 0.1,
-        "noise.gps_hz": 2.5,
-        "navigation.estimator": "hold",
-        "duration_s": 20,
-    }
-    scn = scenario(KINEMATIC, changes)
-    cheap, general = build(scn), build(scn)
-    r = split_seed(scn.seed, NOISE_SOURCES)
-    noise = GpsNoise(
-        GpsErrors("white", 3.0, 0.0, sigma_v_mps=0.1), 0.4, r["gps"], r["gps_velocity"]
-    )
-    steps_per_fix = round(0.4 * scn.sim_hz)  # the kinematic aircraft steps every tick
-    fix_nav = FixNav(
-        GpsReceiver(noise, steps_per_fix),
-        WhiteSensor(0.1, 0.0, r["heading"]),
-        WhiteSensor(0.5, 0.0, r["airspeed"]),
-        new_only=False,
-    )
-    general.navigation = WindEstimator(fix_nav, 10.0, 1.0 / scn.tracker.fc_hz)
-    assert not cheap.navigation.per_step and general.navigation.per_step
-    out = []
-    for b in (cheap, general):
-        rec = Recorder()
-        b.fly(scn.n_ticks, [rec])
-        out.append(rec.arrays())
-    for key in ("x_meas_m", "y_meas_m", "psi_meas_rad", "v_cmd_mps", "x_m"):
-        assert np.array_equal(out[0][key], out[1][key]), key
-
-
 AUTO = ROOT / "scenarios" / "low2010_auto.yaml"
 WHITE_1HZ_EKF = [("navigation.gps.rate_hz", 1.0), ("navigation.estimator", "ekf")]
 
 
 @pytest.mark.jsbsim
-def test_given_1_hz_white_gps_the_ekf_tracks_within_the_issues_floors(tmp_path):
+def test_given_1_hz_white_gps_the_ekf_tracks_within_its_floors(tmp_path):
     """low2010_auto (sigma 3 m, 0.1 rad) with the fix once a second: rms position error <=
     2.0 m after t_settle (the hold: 15.8 m), the heading estimate's rms error <= 0.03 rad."""
     res = run_scenario(load_scenario(AUTO, WHITE_1HZ_EKF), None, progress=False, figure=False)

@@ -1,4 +1,4 @@
-"""``replay --rrd`` onto a file it cannot write, or onto a log (issue 14, V11 and V5).
+"""``replay --rrd`` onto a file it cannot write, or onto a log.
 
 The real CLI in its own interpreter (Rerun's own logging is what it would add to stderr):
 a file that cannot be created is bad input (exit 2, one line naming --rrd and the reason), a

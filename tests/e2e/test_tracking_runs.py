@@ -26,7 +26,7 @@ KIN = {
     "initial": {"tracking_error": {"x_e_m": 20.0, "y_e_m": 20.0, "psi_e_rad": 0.1}},
     "trajectory": {"segments": [{"duration_s": 60, "v_r_mps": 25.0, "omega_r_radps": 0.0}]},
     "tracker": {"gains": "auto"},
-    "noise": {"sigma_x_m": 3.0, "sigma_y_m": 3.0, "sigma_psi_rad": 0.1},
+    "navigation": {"gps": {"sigma_x_m": 3.0, "sigma_y_m": 3.0}, "heading": {"sigma_rad": 0.1}},
 }
 
 
@@ -116,7 +116,7 @@ def test_given_a_reference_behind_that_recedes_from_beyond_the_lost_radius_then_
         **KIN,
         "initial": {"tracking_error": {"x_e_m": -150.0, "y_e_m": 0.0, "psi_e_rad": 0.0}},
         "tracker": {"gains": "auto", "envelope": {"v_min_mps": 30, "v_max_mps": 35}},
-        "noise": {},
+        "navigation": {},
     }
     rc, s, out = fly(tmp_path, scn)
     assert rc == 0 and s["tracking"] == "lost" and "grows without bound" in s["tracking_reason"]
@@ -181,7 +181,7 @@ def test_a_duration_not_longer_than_t_settle_is_refused_at_load_naming_both(tmp_
     assert "Traceback" not in proc.stderr and not out.exists()
 
 
-# --- JSBSim: the lost circle -------------------------------------------------------
+# --- JSBSim: a lost circle --------------------------------------------------------------
 
 
 @pytest.mark.jsbsim

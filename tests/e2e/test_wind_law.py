@@ -1,5 +1,5 @@
 """low2010_wind on JSBSim: the paper's circle in wind with the estimated wind, light turbulence
-and the paper's noise (the targets of issue 15), what it says on /events, and the wind
+and the paper's noise (its accuracy targets), what it says on /events, and the wind
 estimate it flies with."""
 
 import math

@@ -1,4 +1,4 @@
-"""The command line as a user meets it, for the bad-input and fault tables (issue 14).
+"""The command line as a user meets it, for the bad-input and fault tables.
 
 ``cli`` runs ``uavtrack-sim ARGS`` in a fresh process (what the user sees: stderr, exit status,
 a traceback from any process it spawned); ``cli_here`` runs ``tracker.cli.main.main`` in this

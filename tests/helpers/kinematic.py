@@ -5,12 +5,13 @@ from __future__ import annotations
 import numpy as np
 
 from aircraft.kinematic import KinematicAircraft, inner_loop_tf
+from tests.helpers.pose_sensor import NoiseSpec, PoseSensor
 from tracker.laws.base import Envelope
 from tracker.laws.error import pose_from_error
 from tracker.laws.low2010 import Gains, Low2010
 from tracker.laws.low2010_wind import Low2010Wind
 from tracker.messages import TrackingError
-from tracker.navigation.sensors import NoiseSpec, PoseSensor, split_seed
+from tracker.navigation.sensors import split_seed
 from tracker.navigation.wind import KnownWind
 from tracker.rates import Rates
 from tracker.reference.generator import ReferenceGenerator, Segment

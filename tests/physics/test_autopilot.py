@@ -129,8 +129,8 @@ def test_identify_refuses_to_write_into_the_package(capsys):
 
 def test_the_shipped_gains_keep_their_damping_with_one_more_autopilot_period_of_delay(profile):
     """Robustness on the linear model, sampled at 20 Hz: with the commands 50 ms late every loop
-    is still stable and its step overshoots at most 5 % (the gains before issue 12 lost the
-    yaw damper: unstable)."""
+    is still stable and its step overshoots at most 5 % (earlier gains lost the yaw
+    damper: unstable)."""
     import control
 
     from aircraft.jsbsim_plant import JSBSimPlant

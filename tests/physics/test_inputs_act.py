@@ -1,5 +1,4 @@
-"""Every scenario input acts where the physics says it must (issue 12: a key that silently does
-nothing is a defect).
+"""Every scenario input acts where the physics says it must.
 
 Key -> the test that changes it and sees its effect (file::test):
 
@@ -28,11 +27,11 @@ Key -> the test that changes it and sees its effect (file::test):
                                (and tests/e2e/test_wind_law.py, test_law_registry.py)
   tracker.wind_estimate        test_navigation_wind (truth, tau_s)
   tracker.design_fraction      test_auto_gains_scale_with_the_design_fraction
-  noise.sigma_{x,y,psi}        test_noise_sigmas_and_biases_move_the_measurement_std_and_mean
-  noise.bias_{x,y,psi}         same test
-  noise.gps_hz                 test_a_gps_fix_is_held_for_fc_over_gps_hz_samples
-  navigation.* (noise.* is its  tests/physics/test_navigation_keys.py (its own table)
-    old spelling)
+  navigation.gps.sigma_{x,y}_m, heading.sigma_rad
+                               test_noise_sigmas_and_biases_move_the_measurement_std_and_mean
+  navigation.gps.bias_{x,y}_m, heading.bias_rad  same test
+  navigation.gps.rate_hz       test_a_gps_fix_is_held_for_fc_over_gps_hz_samples
+  navigation.*                 tests/physics/test_navigation_keys.py (its own table)
   wind.{north,east,down}_mps   test_wind (wind triangle in the log, drift, trim, kinematic form)
   turbulence.severity,         test_wind::test_below_1000_ft_..., test_above_2000_ft_...
     wind_at_20ft_mps
@@ -118,8 +117,8 @@ def test_the_autopilot_key_chooses_who_flies_the_inner_loops():
     assert isinstance(own, OwnAutopilotAircraft)
     assert own.plant.fdm["ap/heading_hold"] == 1.0 and own.plant.fdm["ap/altitude_hold"] == 1.0
     # a profile of the other kind is refused, naming both
-    with pytest.raises(ScenarioError, match="kind 'python'.*autopilot: jsbsim"):
-        build(scenario(base, {"autopilot": "jsbsim", "profile": str(profile_path("c172x"))}))
+    with pytest.raises(ValueError, match="kind 'python'.*autopilot: jsbsim"):  # at load
+        scenario(base, {"autopilot": "jsbsim", "profile": str(profile_path("c172x"))})
 
 
 @pytest.mark.jsbsim
@@ -356,13 +355,9 @@ def test_auto_gains_scale_with_the_design_fraction():
 
 def test_noise_sigmas_and_biases_move_the_measurement_std_and_mean():
     noise = {
-        "noise": {
-            "sigma_x_m": 2.0,
-            "sigma_y_m": 4.0,
-            "sigma_psi_rad": 0.05,
-            "bias_x_m": 5.0,
-            "bias_y_m": -3.0,
-            "bias_psi_rad": 0.02,
+        "navigation": {
+            "gps": {"sigma_x_m": 2.0, "sigma_y_m": 4.0, "bias_x_m": 5.0, "bias_y_m": -3.0},
+            "heading": {"sigma_rad": 0.05, "bias_rad": 0.02},
         },
         "duration_s": 400,
     }
@@ -379,7 +374,11 @@ def test_noise_sigmas_and_biases_move_the_measurement_std_and_mean():
 
 
 def test_a_gps_fix_is_held_for_fc_over_gps_hz_samples():
-    c = samples(scenario(LINE_KIN, {"noise": {"sigma_x_m": 3.0, "gps_hz": 1.0}, "duration_s": 20}))
+    c = samples(
+        scenario(
+            LINE_KIN, {"navigation": {"gps": {"sigma_x_m": 3.0, "rate_hz": 1.0}}, "duration_s": 20}
+        )
+    )
     x = c["x_meas_m"]
     starts = np.flatnonzero(np.diff(x) != 0) + 1  # a new fix
     assert np.all(np.diff(starts) == 5)  # f_c / gps_hz = 5 Hz / 1 Hz

@@ -7,14 +7,12 @@ Key -> the test that changes it and sees its effect:
   navigation.gps.model, tau_s,      test_a_gauss_markov_gps_wanders_and_a_white_one_does_not
     sigma_x_m, sigma_y_m, sigma_white_m
   navigation.gps.bias_*, sigma_v_mps; heading.*; airspeed.sigma_mps
-                                    test_physics/test_navigation_wind (as noise.*, the old
-                                    spelling) and test_inputs_act (noise.sigma_*, bias_*)
+                                    test_physics/test_navigation_wind and test_inputs_act
   navigation.estimator              test_none_holds_the_command_between_fixes_and_hold_does_not,
                                     test_ekf_on_the_kinematic_aircraft_beats_the_raw_fix
   navigation.imu.*                  test_a_noisier_gyro_is_a_worse_heading_estimate
   navigation.ekf.wind_walk_mps_per_sqrt_s, wind_prior_mps
                                     test_the_ekfs_wind_keys_set_its_wind_uncertainty
-  noise.* (the old spelling)        test_the_old_noise_keys_are_the_navigation_keys
 A key that cannot act is refused: test_keys_that_cannot_act_are_refused_at_load.
 """
 
@@ -157,21 +155,9 @@ def test_the_ekfs_wind_keys_set_its_wind_uncertainty(tmp_path):
     assert std[0.5][0] > 2.0 * std[0.05][0]  # a faster wind walk: a wider steady state
 
 
-def test_the_old_noise_keys_are_the_navigation_keys():
-    old = scenario(LINE, {"noise.sigma_x_m": 3.0, "noise.gps_hz": 1.0, "noise.sigma_psi_rad": 0.1})
-    new = scenario(
-        LINE,
-        {**PAPER | {"navigation.gps.sigma_y_m": 0.0}, "navigation.gps.rate_hz": 1.0, **HEADING},
-    )
-    assert old == new
-    both = {"noise.sigma_x_m": 3.0, "navigation.gps.sigma_x_m": 3.0}
-    assert scenario(LINE, both) == scenario(LINE, {"navigation.gps.sigma_x_m": 3.0})
-
-
 @pytest.mark.parametrize(
     ("changes", "message"),
     [
-        ({"noise.sigma_x_m": 3.0, "navigation.gps.sigma_x_m": 2.0}, "disagree"),
         ({"navigation.gps.tau_s": 60.0}, "gauss_markov"),
         ({"navigation.gps.sigma_white_m": 0.5}, "gauss_markov"),
         ({"navigation.imu.gyro_noise_radps_per_sqrt_hz": 0.01}, "estimator ekf"),
@@ -179,7 +165,9 @@ def test_the_old_noise_keys_are_the_navigation_keys():
         ({"navigation.estimator": "ekf", "tracker.wind_estimate.tau_s": 5.0}, "wind itself"),
         ({"navigation.gps.latency_s": 0.001}, "whole number of sim ticks"),
         ({"navigation.gps.rate_hz": 7.0}, "not an integer"),
-        ({"noise.sigma_x_m": -1.0}, "noise.sigma_x_m"),
+        ({"navigation.gps.sigma_x_m": -1.0}, "navigation.gps.sigma_x_m"),
+        ({"noise.sigma_x_m": 3.0}, "noise"),  # no old spelling: an unknown key
+        ({"navigation.estimator": "ekff"}, "did you mean 'ekf'"),
     ],
 )
 def test_keys_that_cannot_act_are_refused_at_load(tmp_path, changes, message):

@@ -13,7 +13,11 @@ from tracker.log.reader import columns
 from tracker.log.schema import NAVIGATION_FIELDS
 
 WIND = {"wind.north_mps": 3.0, "wind.east_mps": -4.0}
-PAPER_NOISE = {"noise.sigma_x_m": 3.0, "noise.sigma_y_m": 3.0, "noise.sigma_psi_rad": 0.1}
+PAPER_NOISE = {
+    "navigation.gps.sigma_x_m": 3.0,
+    "navigation.gps.sigma_y_m": 3.0,
+    "navigation.heading.sigma_rad": 0.1,
+}
 
 
 def navigation(tmp_path, base, changes) -> dict[str, np.ndarray]:
@@ -59,7 +63,11 @@ def test_each_noise_key_sets_the_spread_of_its_channel(tmp_path):
     c = navigation(
         tmp_path,
         KINEMATIC,
-        {"noise.sigma_v_mps": 0.3, "noise.sigma_airspeed_mps": 1.2, "duration_s": 200},
+        {
+            "navigation.gps.sigma_v_mps": 0.3,
+            "navigation.airspeed.sigma_mps": 1.2,
+            "duration_s": 200,
+        },
     )
     n = c["t_s"].size  # 1000 samples: the sample std is within ~5 % of sigma
     assert np.std(c["v_north_mps"] - c["v_north_true_mps"]) == pytest.approx(0.3, rel=0.1)

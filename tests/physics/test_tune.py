@@ -47,7 +47,7 @@ def circle(name: str, profile_path, v_mps: float, seconds: float = 200.0) -> dic
             ]
         },
         "tracker": {"gains": "auto", "turn_rate_feedforward": True},
-        "noise": {"sigma_x_m": 3.0, "sigma_y_m": 3.0, "sigma_psi_rad": 0.1},
+        "navigation": {"gps": {"sigma_x_m": 3.0, "sigma_y_m": 3.0}, "heading": {"sigma_rad": 0.1}},
     }
 
 

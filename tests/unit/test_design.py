@@ -65,7 +65,7 @@ def test_cli_table_and_bad_input(capsys):
     assert "all design rules hold" in capsys.readouterr().out
     assert main("design --airspeed-bw-hz 0 --heading-bw-hz 0.2 --vr-mps 25".split()) == 2
     err = capsys.readouterr().err
-    # the flag the user typed is named (issue 14: argparse refuses it, one line)
+    # the flag the user typed is named
     assert err.count("\n") == 1 and "--airspeed-bw-hz" in err
 
 

@@ -1,4 +1,4 @@
-"""results.sqlite across versions and the two kinds of failure (issue 14, class 6; review L4):
+"""results.sqlite across versions and the two kinds of failure:
 a file from before ``wall_s`` and ``failure`` reads read-only unchanged and migrates when a
 batch opens it, its old "worker process died" rows becoming infrastructure failures that a
 resume flies again; which reasons are the flight's and which the infrastructure's."""

@@ -1,4 +1,4 @@
-"""A run's output folder: checked before the flight is built, prepared after (issue 14).
+"""A run's output folder: checked before the flight is built, prepared after.
 
 ``--out`` must be, or be makeable as, a writable folder (``tracker.outputs``). An existing,
 non-empty one is refused unless ``--force``, and ``--force`` replaces only the files a run

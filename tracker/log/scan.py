@@ -1,4 +1,4 @@
-"""Read an MCAP file record by record, keeping whatever can be read (issue 14, class 8).
+"""Read an MCAP file record by record, keeping whatever can be read.
 
 The ``mcap`` library's readers raise on the first damaged byte: a file cut inside a chunk or a
 MessageIndex (``struct.error``), a bit flipped in a chunk (a zstd or CRC error). ``LogScan``

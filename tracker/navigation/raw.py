@@ -1,8 +1,7 @@
 """The estimators ``none`` and ``hold`` on the aircraft-step clock.
 
 GPS fixes come at any rate the aircraft's steps allow, with a latency, with either error
-model. (White fixes on control samples without latency are ``PoseSensor``: the same numbers,
-cheaper.)
+model.
 
 ``hold``: at every control sample the law gets the last fix (position, ground velocity) with a
 fresh heading and airspeed sample: today's zero-order hold. ``none``: the law gets a pose

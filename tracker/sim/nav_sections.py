@@ -1,33 +1,16 @@
-"""The ``navigation`` section of a scenario: sensors, their error models, the estimator.
-
-The old ``noise`` section still works: ``merge_legacy_noise`` moves its keys here (the white
-GPS model's sigma and biases, the fix rate, the heading, velocity and airspeed noise), so a
-resolved scenario holds ``navigation`` only.
-"""
+"""The ``navigation`` section of a scenario: sensors, their error models, the estimator."""
 
 from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field, ValidationError, model_validator
+from pydantic import Field, model_validator
 
 from tracker.config import Frozen
 from tracker.navigation import imu
 from tracker.navigation.gps import GAUSS_MARKOV_TAU_S
 from tracker.sim.estimators import ESTIMATORS, SECTIONS, estimator_entry
-from tracker.sim.sections import NoiseSpecModel
 
-LEGACY_NOISE_KEYS = {  # noise.KEY -> (navigation section, key)
-    "sigma_x_m": ("gps", "sigma_x_m"),
-    "sigma_y_m": ("gps", "sigma_y_m"),
-    "gps_hz": ("gps", "rate_hz"),
-    "bias_x_m": ("gps", "bias_x_m"),
-    "bias_y_m": ("gps", "bias_y_m"),
-    "sigma_v_mps": ("gps", "sigma_v_mps"),
-    "sigma_psi_rad": ("heading", "sigma_rad"),
-    "bias_psi_rad": ("heading", "bias_rad"),
-    "sigma_airspeed_mps": ("airspeed", "sigma_mps"),
-}
 _FINITE = {"allow_inf_nan": False}
 
 
@@ -104,31 +87,3 @@ class NavigationSpec(Frozen):
                 acting = [n for n in ESTIMATORS if key in ESTIMATORS.get(n).sections]
                 raise ValueError(f"{key}: acts only with estimator {' or '.join(acting)}")
         return self
-
-
-def merge_legacy_noise(raw: dict) -> dict:
-    """The scenario mapping with its ``noise`` keys moved into ``navigation`` (validated by
-    ``NoiseSpecModel`` first); a quantity given both ways with two values is refused."""
-    if not isinstance(raw, dict) or "noise" not in raw:
-        return raw
-    raw = dict(raw)
-    try:
-        noise = NoiseSpecModel.model_validate(raw.pop("noise") or {})
-    except ValidationError as exc:
-        err = exc.errors()[0]
-        where = ".".join(str(p) for p in err["loc"])
-        raise ValueError(f"noise.{where}: {err['msg']}") from None
-    nav = dict(raw.get("navigation") or {})
-    for old in sorted(noise.model_fields_set):
-        section, key = LEGACY_NOISE_KEYS[old]
-        sub = dict(nav.get(section) or {})
-        value = getattr(noise, old)
-        if key in sub and sub[key] != value:
-            raise ValueError(
-                f"noise.{old} ({value}) and navigation.{section}.{key} ({sub[key]}) disagree: "
-                f"noise.{old} is the old spelling of navigation.{section}.{key}, give one"
-            )
-        sub[key] = value
-        nav[section] = sub
-    raw["navigation"] = nav
-    return raw

@@ -32,7 +32,7 @@ from tracker.sim.dispersions import MonteCarloSpec
 from tracker.sim.errors import ScenarioError
 from tracker.sim.estimators import estimator_entry
 from tracker.sim.kinds import KIND_KEYS, aircraft_kind
-from tracker.sim.nav_sections import NavigationSpec, merge_legacy_noise
+from tracker.sim.nav_sections import NavigationSpec
 from tracker.sim.sections import (
     ALTITUDE_MAX_M,
     MAX_DURATION_S,
@@ -69,7 +69,7 @@ class Scenario(Frozen):
     initial: InitialSpec
     trajectory: TrajectorySpec
     tracker: TrackerSpec = TrackerSpec()
-    navigation: NavigationSpec = NavigationSpec()  # the old ``noise`` keys are merged in
+    navigation: NavigationSpec = NavigationSpec()
     wind: WindSpec = WindSpec()
     turbulence: TurbulenceSpec = TurbulenceSpec()
     t_settle_s: float = Field(100.0, ge=0, le=MAX_DURATION_S)
@@ -77,11 +77,6 @@ class Scenario(Frozen):
     log: LogSpec = LogSpec()
     montecarlo: MonteCarloSpec | None = None  # used by `uavtrack-sim batch` only
     _profile: object = PrivateAttr(None)  # the aircraft kind's autopilot profile, loaded once
-
-    @model_validator(mode="before")
-    @classmethod
-    def _legacy_noise(cls, raw):
-        return merge_legacy_noise(raw)
 
     @field_validator("name")
     @classmethod
@@ -233,7 +228,7 @@ def _set_dotted(raw: dict, dotted: str, value) -> None:
             if last:
                 node[k] = value
             else:
-                if node.get(k) is None:  # absent, or a section left empty (``noise:``)
+                if node.get(k) is None:  # absent, or a section left empty (``wind:``)
                     node[k] = {}
                 node = node[k]
         else:

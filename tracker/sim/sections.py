@@ -136,21 +136,6 @@ class TrackerSpec(Frozen):
     design_fraction: float = Field(0.5, gt=0, lt=1)
 
 
-class NoiseSpecModel(Frozen):
-    """The old spelling of the sensors' white noise: still read, and merged into
-    ``navigation`` by the scenario (``tracker.sim.nav_sections.LEGACY_NOISE_KEYS``)."""
-
-    sigma_x_m: float = Field(0.0, ge=0, le=1000)  # the ranges of navigation's keys
-    sigma_y_m: float = Field(0.0, ge=0, le=1000)
-    sigma_psi_rad: float = Field(0.0, ge=0, le=3.15)
-    gps_hz: float | None = Field(None, gt=0, le=100)  # default: every control sample
-    bias_x_m: float = Field(0.0, ge=-1000, le=1000)
-    bias_y_m: float = Field(0.0, ge=-1000, le=1000)
-    bias_psi_rad: float = Field(0.0, ge=-3.15, le=3.15)
-    sigma_v_mps: float = Field(0.1, ge=0, le=10)  # GPS ground velocity (north, east), same fix
-    sigma_airspeed_mps: float = Field(0.5, ge=0, le=10)  # the airspeed sensor
-
-
 class WindSpec(Frozen):
     """Steady wind, NED m/s, the direction the air moves TOWARD."""
 
