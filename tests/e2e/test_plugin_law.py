@@ -10,6 +10,7 @@ installs the plug-in alone (``--no-deps``): the only download is its build backe
 from __future__ import annotations
 
 import json
+import shutil
 import sqlite3
 import subprocess
 import sys
@@ -47,11 +48,13 @@ def test_a_plugin_law_installed_from_its_own_package_flies_in_compare(tmp_path):
     py = scratch_venv(tmp_path / "venv")
     # --no-deps: uavtrack-sim is there already; the build backend (setuptools) comes from the
     # package index pip is configured with, as for any sdist
+    src = tmp_path / "plugin_law"  # a copy: the build leaves nothing in the repository
+    shutil.copytree(PLUGIN, src, ignore=shutil.ignore_patterns("build", "*.egg-info"))
     pip = [py, "-m", "pip", "install", "--quiet", "--no-deps"]
-    subprocess.run([*pip, str(PLUGIN)], check=True, cwd=tmp_path)
+    subprocess.run([*pip, str(src)], check=True, cwd=tmp_path)
     # its own unit test, against the installed package
     tests = subprocess.run(
-        [py, "-m", "pytest", "-q", "-p", "no:cacheprovider", str(PLUGIN / "tests")],
+        [py, "-m", "pytest", "-q", "-p", "no:cacheprovider", str(src / "tests")],
         capture_output=True,
         text=True,
         cwd=ROOT,
