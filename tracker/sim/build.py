@@ -1,6 +1,7 @@
 """From a validated scenario to the loop's parts: aircraft, generator, sensor, law.
 
-The aircraft comes from ``tracker.sim.plants`` (the ``aircraft`` key), the law from
+The aircraft comes from its kind in ``tracker.sim.kinds`` (the ``aircraft`` key), the
+navigation from ``tracker.sim.estimators`` (``navigation.estimator``), the law from
 ``tracker.sim.registry`` (``tracker.law``), its gains from the design of eqs. (26)-(28).
 """
 
@@ -20,11 +21,13 @@ from tracker.laws.mission_feasibility import (
 )
 from tracker.messages import AircraftState, PoseMeasurement, TrackingError
 from tracker.navigation.sensors import split_seed
+from tracker.plugins import resolve
 from tracker.reference.generator import ReferenceGenerator
 from tracker.reference.mission import Mission, MissionGenerator
-from tracker.sim.loop import Aircraft, Guard, LoopConfig, Navigation
+from tracker.sim.kinds import aircraft_kind
+from tracker.sim.loop import Aircraft, Guard, LoopConfig, Navigation, run_loop
 from tracker.sim.nav_build import navigation_block
-from tracker.sim.plants import Plant, plant_factory
+from tracker.sim.plants import Plant
 from tracker.sim.registry import LawContext, law_entry
 from tracker.sim.scenario import Scenario, ScenarioError
 
@@ -50,8 +53,6 @@ class Built:
 
     def fly(self, n_ticks: int, observers=()):
         """Run the tracking loop on these parts."""
-        from tracker.sim.loop import run_loop
-
         return run_loop(
             self.aircraft,
             self.initial,
@@ -69,12 +70,19 @@ def build(scn: Scenario) -> Built:
     rngs = split_seed(scn.seed, NOISE_SOURCES)
     gen = _generator(scn)
     pose, v0_mps = _start(scn, gen)
-    plant = plant_factory(scn)(scn, pose, v0_mps, rngs["jsbsim"])
+    make_plant = resolve(aircraft_kind(scn.aircraft).build)
+    plant = make_plant(scn, pose, v0_mps, rngs["jsbsim"])
     e = scn.tracker.envelope
     env = plant.envelope if e is None else Envelope(e.v_min_mps, e.v_max_mps)
-    design = _design(scn, plant, env)
-    _check_mission(scn, plant, env, design)
     law_spec = scn.tracker.law
+    entry = law_entry(law_spec.kind)
+    notes = ()
+    if scn.tracker.turn_rate_feedforward and not entry.turn_rate_feedforward:
+        notes = (
+            f"tracker.turn_rate_feedforward has no effect on the law {entry.name}: it commands "
+            "bank, with its own curvature term or none (README, Law catalogue)",
+        )
+    design = _design(scn, plant, env, notes + _check_mission(scn, plant, env))
     ctx = LawContext(
         design,
         env,
@@ -83,13 +91,7 @@ def build(scn: Scenario) -> Built:
         scn.mission(),  # the path ahead, in closed form
         plant.bank_limit_rad,
     )
-    entry = law_entry(law_spec.kind)
-    law = entry.make(law_spec.resolved_params(), ctx)
-    if scn.tracker.turn_rate_feedforward and not entry.turn_rate_feedforward:
-        design.violations.append(
-            f"tracker.turn_rate_feedforward has no effect on the law {entry.name}: it commands "
-            "bank, with its own curvature term or none (README, Law catalogue)"
-        )
+    law = entry.build(law_spec.resolved_params(), ctx)
     return Built(
         plant.aircraft,
         plant.initial,
@@ -132,7 +134,7 @@ def _start(scn: Scenario, gen) -> tuple[PoseMeasurement, float]:
     return pose, init.airspeed_mps or ref0.v_mps
 
 
-def _design(scn: Scenario, plant: Plant, env: Envelope) -> Design:
+def _design(scn: Scenario, plant: Plant, env: Envelope, notes: tuple[str, ...]) -> Design:
     """Gains (auto or given) and the feasibility of the reference, eqs. (26)-(28). A
     reference outside the envelope is a violation (reported, flown): V_c is clipped to it."""
     gains_spec = scn.tracker.gains
@@ -152,12 +154,13 @@ def _design(scn: Scenario, plant: Plant, env: Envelope) -> Design:
         bank_limit_rad=plant.bank_limit_rad,
         wind_mps=math.hypot(scn.wind.north_mps, scn.wind.east_mps),
         ends=plant.bandwidth_ends,
+        notes=notes,
     )
 
 
-def _check_mission(scn: Scenario, plant: Plant, env: Envelope, design: Design) -> None:
-    """A path's arcs against the bank and the turn radius (reported among the violations);
-    an arrival time whose V_r the envelope cannot fly (refused: ScenarioError)."""
+def _check_mission(scn: Scenario, plant: Plant, env: Envelope) -> tuple[str, ...]:
+    """A path's arcs against the bank and the turn radius (returned, reported among the
+    violations); an arrival time whose V_r the envelope cannot fly (refused: ScenarioError)."""
     wind = math.hypot(scn.wind.north_mps, scn.wind.east_mps)
     m, speed = scn.mission(), scn.trajectory.speed
     if speed is not None and speed.arrive_at_s is not None:
@@ -167,7 +170,7 @@ def _check_mission(scn: Scenario, plant: Plant, env: Envelope, design: Design) -
             raise ScenarioError(why)
     gust = gust_sigma_mps(scn.turbulence.severity, scn.turbulence.wind_at_20ft_mps)
     envelope = (env.v_min_mps, env.v_max_mps)
-    design.violations.extend(mission_violations(m, plant.bank_limit_rad, envelope, wind, gust))
+    return tuple(mission_violations(m, plant.bank_limit_rad, envelope, wind, gust))
 
 
 def _navigation(scn: Scenario, rngs: dict, aircraft: Aircraft) -> Navigation:

@@ -15,11 +15,6 @@ from pydantic import Field, SerializeAsAny, model_validator
 from tracker.config import AIRSPEED_MAX_MPS, EnvelopeSpec, Frozen
 from tracker.sim.registry import law_entry
 
-# Who flies a JSBSim airframe's inner loops: ``python`` (the profile's PID loops, ours) or
-# ``jsbsim`` (the airframe's own JSBSim autopilot, where it ships one: its heading and
-# altitude holds, Python closing only the airspeed loop; needs a ``kind: jsbsim`` profile).
-AutopilotKind = Literal["python", "jsbsim"]
-
 # The ranges of the physical quantities (README, Scenario format), each with its reason:
 MAX_DURATION_S = 36_000.0  # 10 h: the metrics and the reference path are held in memory
 MAX_RATE_HZ = 1000.0  # JSBSim's default step is 120 Hz; beyond 1 kHz only the cost grows
@@ -121,21 +116,6 @@ class TrackerSpec(Frozen):
     envelope: EnvelopeSpec | None = None  # default: the autopilot profile's envelope
     turn_rate_feedforward: bool = False
     design_fraction: float = Field(0.5, gt=0, lt=1)
-
-
-class NoiseSpecModel(Frozen):
-    """The old spelling of the sensors' white noise: still read, and merged into
-    ``navigation`` by the scenario (``tracker.sim.nav_sections.LEGACY_NOISE_KEYS``)."""
-
-    sigma_x_m: float = Field(0.0, ge=0, le=1000)  # the ranges of navigation's keys
-    sigma_y_m: float = Field(0.0, ge=0, le=1000)
-    sigma_psi_rad: float = Field(0.0, ge=0, le=3.15)
-    gps_hz: float | None = Field(None, gt=0, le=100)  # default: every control sample
-    bias_x_m: float = Field(0.0, ge=-1000, le=1000)
-    bias_y_m: float = Field(0.0, ge=-1000, le=1000)
-    bias_psi_rad: float = Field(0.0, ge=-3.15, le=3.15)
-    sigma_v_mps: float = Field(0.1, ge=0, le=10)  # GPS ground velocity (north, east), same fix
-    sigma_airspeed_mps: float = Field(0.5, ge=0, le=10)  # the airspeed sensor
 
 
 class WindSpec(Frozen):
