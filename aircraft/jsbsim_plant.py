@@ -31,6 +31,7 @@ import numpy as np
 
 from aircraft import DEFAULT_AIRCRAFT
 from aircraft.geo import DEFAULT_ORIGIN, EARTH_RATE_RADPS, Origin, ned_to_body
+from aircraft.jsbsim_atmosphere import Gust, Schedule, Shear
 from aircraft.jsbsim_engines import Engines
 from aircraft.jsbsim_load import JSBSimError, airframe_facts, load_fdm
 from aircraft.jsbsim_props import (
@@ -77,6 +78,7 @@ class JSBSimPlant:
         self._saved: dict[str, float] | None = None  # integrator settings while frozen
         self._specific_force: list | None = None  # bound getters, on first use
         self.wind_ned_mps: tuple[float, float, float] = (0.0, 0.0, 0.0)
+        self._schedule: Schedule | None = None  # a gust to start, a shear to follow
         self.seed = seed
         self.set("sim_seed", seed)
         self.set("atmo_seed", seed)
@@ -276,6 +278,26 @@ class JSBSimPlant:
                     f"(reads {self.get(key)})"
                 )
 
+    def schedule_atmosphere(self, gust: Gust | None, shear: Shear | None) -> None:
+        """From now on (tick 0) start ``gust`` at its tick and follow ``shear`` every tick
+        (``aircraft/jsbsim_atmosphere.py``). Set after the trim, as the turbulence."""
+        sch = Schedule(gust, shear)
+        self._schedule = sch if sch.pending else None
+        if shear is not None:
+            from aircraft.jsbsim_atmosphere import follow_shear
+
+            follow_shear(self, shear)
+            self.check_wind()
+
+    def turbulence_ned_mps(self) -> tuple[float, float, float]:
+        """The Dryden turbulence's velocity now, NED m/s (JSBSim's, added to the wind)."""
+        return self.get("turb_north"), self.get("turb_east"), self.get("turb_down")
+
+    def total_wind_ned_mps(self) -> tuple[float, float, float]:
+        """Steady wind + 1 - cos gust + turbulence now, NED m/s: the air's velocity."""
+        keys = ("total_wind_north", "total_wind_east", "total_wind_down")
+        return tuple(self.get(k) for k in keys)
+
     # --- stepping ----------------------------------------------------------------------------
     def command(self, throttle: float, elevator: float, aileron: float, rudder: float) -> None:
         """Normalised commands: throttle [0, 1], surfaces [-1, 1] of their limits."""
@@ -287,6 +309,11 @@ class JSBSimPlant:
         n["rudder_cmd"].set_double_value(rudder)
 
     def run(self, n: int = 1) -> None:
+        if self._schedule is not None:  # a gust or a shear: the scheduled loop
+            self._schedule.run(self, n)
+            if not self._schedule.pending:
+                self._schedule = None
+            return
         run = self.fdm.run
         for _ in range(n):
             if not run():

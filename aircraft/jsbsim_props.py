@@ -119,6 +119,23 @@ PROPS: dict[str, Prop] = {
     "turb_wind20": Prop("atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps", "ft/s", FT_M),
     "turb_severity": Prop("atmosphere/turbulence/milspec/severity", "0-7"),
     "atmo_seed": Prop("atmosphere/randomseed", "-"),
+    # the turbulence's velocity now and the total (steady + gust + turbulence), NED, read only
+    "turb_north": Prop("atmosphere/turb-north-fps", "ft/s", FT_M),
+    "turb_east": Prop("atmosphere/turb-east-fps", "ft/s", FT_M),
+    "turb_down": Prop("atmosphere/turb-down-fps", "ft/s", FT_M),
+    "total_wind_north": Prop("atmosphere/total-wind-north-fps", "ft/s", FT_M),
+    "total_wind_east": Prop("atmosphere/total-wind-east-fps", "ft/s", FT_M),
+    "total_wind_down": Prop("atmosphere/total-wind-down-fps", "ft/s", FT_M),
+    # MIL-F-8785C's 1 - cos gust (write-only in JSBSim: they read 0)
+    "gust_rise": Prop("atmosphere/cosine-gust/startup-duration-sec", "s"),
+    "gust_hold": Prop("atmosphere/cosine-gust/steady-duration-sec", "s"),
+    "gust_decay": Prop("atmosphere/cosine-gust/end-duration-sec", "s"),
+    "gust_magnitude": Prop("atmosphere/cosine-gust/magnitude-ft_sec", "ft/s", FT_M),
+    "gust_frame": Prop("atmosphere/cosine-gust/frame", "enum"),
+    "gust_x": Prop("atmosphere/cosine-gust/X-velocity-ft_sec", "-"),  # a direction: normalised
+    "gust_y": Prop("atmosphere/cosine-gust/Y-velocity-ft_sec", "-"),
+    "gust_z": Prop("atmosphere/cosine-gust/Z-velocity-ft_sec", "-"),
+    "gust_start": Prop("atmosphere/cosine-gust/start", "bool"),
     "rho": Prop("atmosphere/rho-slugs_ft3", "slug/ft3", SLUG_FT3_KG_M3),
 }
 
@@ -145,6 +162,7 @@ UNIT_TO_SI = {"rad": 1.0, "deg": DEG_RAD, "m": 1.0, "ft": FT_M, "norm": 1.0, "bo
 READBACK_TOL = 1e-9  # |read - written| accepted for a JSBSim setting (SI units)
 TURB_MILSPEC_DRYDEN = 3  # atmosphere/turb-type (the header comment in JSBSim is off by one)
 TURB_TUSTIN = 4
+GUST_FRAME_LOCAL = 3  # atmosphere/cosine-gust/frame: 1 body, 2 wind, 3 local (NED)
 INTEGRATOR_NONE = 0
 STATE_KEYS = (
     "lat",

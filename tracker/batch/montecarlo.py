@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from aircraft import DEFAULT_AIRCRAFT, MODELS_DIR
+from tracker.sim.atmosphere import level_wind_at_20ft_mps
 from tracker.sim.dispersions import Grid, MonteCarloSpec
 
 ORDER = (
@@ -112,6 +113,16 @@ def grid_cell(sources: dict, index: int) -> dict:
     return out
 
 
+def _turbulence(sev: int, base: dict) -> list[tuple[str, object]]:
+    """A drawn severity index: a level (3, 4, 6) brings its own wind at 20 ft
+    (``tracker.sim.atmosphere``); the others fly 5 m/s unless the scenario gives one."""
+    ov: list[tuple[str, object]] = [("turbulence.severity", sev)]
+    given = base.get("turbulence", {}).get("wind_at_20ft_mps")
+    if sev and not given and level_wind_at_20ft_mps(sev) is None:
+        ov.append(("turbulence.wind_at_20ft_mps", 5.0))
+    return ov
+
+
 def overrides_for(
     params: dict, base: dict, work_dir: Path, write: bool = True
 ) -> list[tuple[str, object]]:
@@ -131,10 +142,7 @@ def overrides_for(
         # FROM frm means the air moves TOWARD frm + 180 deg
         ov += [("wind.north_mps", -v * math.cos(frm)), ("wind.east_mps", -v * math.sin(frm))]
     if "turbulence_severity" in params:
-        sev = int(params["turbulence_severity"])
-        ov.append(("turbulence.severity", sev))
-        if sev and not base.get("turbulence", {}).get("wind_at_20ft_mps"):
-            ov.append(("turbulence.wind_at_20ft_mps", 5.0))
+        ov += _turbulence(int(params["turbulence_severity"]), base)
     if "k_x" in params:
         ov.append(("tracker.gains", {"k_x": params["k_x"], "k_y": params["k_y"]}))
     if "law" in params:

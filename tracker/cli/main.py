@@ -76,6 +76,7 @@ def _design_text(args: argparse.Namespace) -> str:
         envelope_mps=tuple(args.envelope_mps) if args.envelope_mps else None,
         bank_limit_rad=None if args.bank_limit_deg is None else math.radians(args.bank_limit_deg),
         wind_mps=args.wind_mps,
+        gust_sigma_mps=args.gust_sigma_mps,
     )
     return json.dumps(d.as_dict(), indent=2) if args.json else design_table(d)
 
@@ -133,6 +134,10 @@ def _add_design(sub: argparse._SubParsersAction) -> None:
         type=non_negative_up_to(100.0, "as wind.*_mps"),
         default=0.0,
         help="steady wind speed |W|, m/s",
+    )
+    gust = "turbulence's horizontal sigma, m/s: a margin under 2 sigma is marginal"
+    p.add_argument(
+        "--gust-sigma-mps", type=non_negative_up_to(100.0, "m/s"), default=0.0, help=gust
     )
     p.add_argument("--json", action="store_true", help="print a JSON object")
     p.set_defaults(func=_cmd_design)

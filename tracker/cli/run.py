@@ -25,7 +25,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
             overrides.append(("seed", args.seed))
         scn = load_scenario(args.scenario, overrides)
         out = Path(args.out) if args.out else Path("runs") / Path(args.scenario).stem
-        res = run_scenario(scn, out, progress=not args.quiet, force=args.force)
+        res = run_scenario(
+            scn,
+            out,
+            progress=not args.quiet,
+            force=args.force,
+            on_warning=lambda line: say(f"uavtrack-sim: warning: {line}", sys.stderr),
+        )
     except ScenarioError as exc:
         raise UserError(str(exc)) from None
     except ValueError as exc:  # e.g. an untrimmable initial condition
@@ -93,6 +99,7 @@ def _rows(s: RunSummary, out: Path) -> list[tuple[str, str]]:
         ("output", f"{out}/run.mcap, summary.json, fig5.png"),
     ]
     rows += [("design warning", v) for v in d["violations"]]
+    rows += [("design warning", v) for v in d.get("marginal", ())]
     for sat in s.analysis.saturations if s.analysis else ():
         end = "end of run" if sat.ongoing else f"{sat.end_s:.1f} s"
         rows.append((f"{sat.what} saturated", f"from {sat.start_s:.1f} s to {end}"))

@@ -50,4 +50,8 @@ def design_table(d: Design) -> str:
         out += "\n\nVIOLATIONS:\n" + "\n".join(f"  ! {v}" for v in d.violations)
     else:
         out += "\n\nall design rules hold"
+    if d.marginal:
+        out += "\n\nWARNINGS (margins under 2 sigma of the gusts):\n" + "\n".join(
+            f"  ~ {v}" for v in d.marginal
+        )
     return out

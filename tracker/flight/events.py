@@ -7,11 +7,15 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
+
 from tracker.log.writer import McapLogger
+from tracker.messages import ReferencePose
 from tracker.sim.build import Built
+from tracker.sim.loop import Observer
 from tracker.sim.metrics import Analysis
 from tracker.sim.scenario import Scenario
-from tracker.sim.verdict import CONVERGED, LOST, SATURATION_HOLD_S
+from tracker.sim.verdict import CONVERGED, LOST, SATURATION_HOLD_S, held_episodes
 
 
 def log_setup(mcap: McapLogger, scn: Scenario, b: Built) -> None:
@@ -19,8 +23,8 @@ def log_setup(mcap: McapLogger, scn: Scenario, b: Built) -> None:
     mcap.metadata("scenario", {"yaml": scn.to_yaml(), "seed": str(scn.seed), "name": scn.name})
     mcap.metadata("law", {"name": b.law.name, "params": json.dumps(dict(b.law.params()))})
     d = b.design
-    for v in d.violations:
-        mcap.event(0.0, "warning", f"design: {v}")
+    for v in design_warnings(d):
+        mcap.event(0.0, "warning", v)
     mcap.event(
         0.0,
         "info",
@@ -41,6 +45,18 @@ def log_setup(mcap: McapLogger, scn: Scenario, b: Built) -> None:
                 for e in d.ends
             ),
         )
+
+
+def design_warnings(d) -> list[str]:
+    """The design's warnings, one line each, as /events and the console (before the flight)
+    say them: every violation, then every ``marginal`` demand (the gusts' margin)."""
+    return [f"design: {v}" for v in d.violations] + [f"design: {v}" for v in d.marginal]
+
+
+def say_design_warnings(d, say) -> None:
+    """``say(line)`` for each of ``design_warnings`` (nothing if ``say`` is None)."""
+    for line in design_warnings(d) if say is not None else ():
+        say(line)
 
 
 def saturation_names(b: Built) -> dict[str, str]:
@@ -73,3 +89,67 @@ def log_analysis(mcap: McapLogger, a: Analysis, t_end_s: float, what: dict[str, 
         mcap.event(tr.lost_at_s, "error", f"track lost: {tr.reason}")
     level = {CONVERGED: "info", LOST: "error"}.get(tr.verdict, "warning")
     mcap.event(t_end_s, level, f"tracking {tr.verdict}: {tr.reason}")
+
+
+class HeldRecorder(Observer):
+    """At every control sample, whether a law that says so (a ``held(ref, nav)`` method, as
+    ``low2010_wind``'s) held its course and its ground speed: the wind can beat the aircraft,
+    and the law then flies the least drift or the least ground speed (its docstring)."""
+
+    def __init__(self, held) -> None:
+        self._held = held
+        self.t_s: list[float] = []
+        self.flags: list[tuple[bool, bool]] = []
+
+    def on_control(self, s, state, nav=None) -> None:
+        ref = ReferencePose(s.t_s, s.x_r_m, s.y_r_m, s.psi_r_rad, s.v_r_mps, s.omega_r_radps)
+        self.t_s.append(s.t_s)
+        self.flags.append(self._held(ref, nav))
+
+
+def held_recorder(law) -> HeldRecorder | None:
+    """A ``HeldRecorder`` for a law with a ``held`` method; None for the others."""
+    held = getattr(law, "held", None)  # a law may say whether it held its course
+    return HeldRecorder(held) if callable(held) else None
+
+
+HELD_WHAT = (
+    "the course cannot be held: no airspeed of the envelope makes progress along it (the "
+    "wind beats the aircraft), so the law heads into the wind at v_max, the least drift",
+    "the ground speed cannot be held: the tail wind is stronger than the slowest the "
+    "envelope flies (or the wind beats v_max), so the law flies the least ground speed",
+)
+
+
+def held_lines(rec: HeldRecorder) -> list[tuple[float, str]]:
+    """(time, line) for each stretch of more than SATURATION_HOLD_S without course or
+    ground speed held, and the total time spent so."""
+    t = np.asarray(rec.t_s, float)
+    flags = np.asarray(rec.flags, bool).reshape(-1, 2)
+    out = []
+    for col, what in enumerate(HELD_WHAT):
+        lost = ~flags[:, col]
+        if not lost.any():
+            continue
+        eps = held_episodes(t, lost)
+        total_s = float(np.sum(lost[:-1] * np.diff(t))) if t.size > 1 else 0.0
+        for ep in eps:
+            until = ", still at the end of the run" if ep.ongoing else ""
+            out.append(
+                (
+                    ep.start_s,
+                    f"{what}: from t = {ep.start_s:.2f} s to {ep.end_s:.2f} s "
+                    f"({ep.duration_s:.2f} s{until})",
+                )
+            )
+        if eps:
+            out.append((float(t[-1]), f"{what}: {total_s:.1f} s of the {t[-1] - t[0]:.1f} s"))
+    return out
+
+
+def log_held(mcap: McapLogger, rec: HeldRecorder | None) -> None:
+    """Write ``held_lines`` to /events as warnings at their sim times."""
+    if rec is None:
+        return
+    for t_s, line in held_lines(rec):
+        mcap.event(t_s, "warning", line)

@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from tracker.flight import events
 from tracker.flight.events import log_analysis, log_setup, saturation_names
 from tracker.flight.outdir import check_out_dir, prepare_out_dir
 from tracker.flight.summary import RunSummary
@@ -127,6 +128,7 @@ class _Flight:
     reason: str = ""
     unwritten: list[str] = field(default_factory=list)
     fault: str | None = None
+    held: events.HeldRecorder | None = None  # the law's course and ground speed held
 
     def fail(self, status: str, code: int, reason: str, t_s: float | None) -> None:
         self.status, self.exit_code, self.reason = status, code, reason
@@ -147,7 +149,7 @@ class _Flight:
 def _fly(b: Built, scn: Scenario, f: _Flight, bar: Progress) -> None:
     """Fly to the end, or until a divergence, Ctrl-C or a crash: each is recorded on ``f``
     (and on /events at the last control sample), never raised."""
-    observers = [f.rec, bar] + [o for o in (f.bank, f.mcap) if o is not None]
+    observers = [f.rec, bar] + [o for o in (f.bank, f.mcap, f.held) if o is not None]
     try:
         b.fly(scn.n_ticks, observers)
     except LogWriterError as exc:  # not a crash of the flight: no traceback
@@ -179,6 +181,7 @@ def _judge(b: Built, scn: Scenario, f: _Flight, cols: dict) -> Analysis | None:
         )
         if f.mcap:
             log_analysis(f.mcap, a, float(cols["t_s"][-1]), saturation_names(b))
+            events.log_held(f.mcap, f.held)
         return a
     finally:
         if f.mcap:
@@ -256,20 +259,24 @@ def run_scenario(
     figure: bool = True,
     force: bool = False,
     keep_samples: bool = False,
+    on_warning=None,
 ) -> RunResult:
     """Fly ``scn``; with ``out`` write run.mcap, summary.json and fig5.png there.
 
     Everything that can be wrong with the input (the scenario, the output directory, an
-    untrimmable start) is found before anything is written."""
+    untrimmable start) is found before anything is written. ``on_warning(line)``: each
+    design warning (violations, then ``marginal`` ones), called BEFORE the flight starts."""
     wall0 = time.perf_counter()
     if out is not None:
         check_out_dir(out, force)
     b = build(scn)
     state_every, pose_every = _log_every(scn, b)
+    events.say_design_warnings(b.design, on_warning)
     if out is not None:
         prepare_out_dir(out, force)
     rates, block = scn.rates, b.aircraft.ticks_per_step
     f = _Flight(Recorder(round(scn.duration_s * rates.fc_hz) + 2), None, None)
+    f.held = events.held_recorder(b.law)
     if b.bank_limit_rad is not None:
         f.bank = BankRecorder(rates.sim_hz, round(scn.duration_s * rates.sim_hz / block) + 2)
     if out is not None:

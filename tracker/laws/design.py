@@ -21,7 +21,12 @@ import math
 from dataclasses import asdict, dataclass, field
 
 from tracker.laws.design_ends import EndMargin, end_margin, end_violations
-from tracker.laws.feasibility import BANK_FRACTION_MAX, ReferenceDemand, feasibility_violations
+from tracker.laws.feasibility import (
+    BANK_FRACTION_MAX,
+    ReferenceDemand,
+    feasibility_margins,
+    feasibility_violations,
+)
 from tracker.units import HZ_TO_RADPS
 
 DEFAULT_FRACTION = 0.5
@@ -50,6 +55,8 @@ class Design:
     wind_mps: float = 0.0  # steady horizontal wind speed |W|
     # the bounds and margins at each end of the airspeeds flown (bandwidths identified there)
     ends: tuple[EndMargin, ...] = ()
+    # demands inside their limits by less than 2 sigma of the gusts: warnings, not violations
+    marginal: tuple[str, ...] = ()
 
     @property
     def kx_max(self) -> float:
@@ -140,6 +147,7 @@ def design_gains(
     wind_mps: float = 0.0,
     bank_fraction_max: float = BANK_FRACTION_MAX,
     ends: tuple[tuple[float, float, float], ...] = (),
+    gust_sigma_mps: float = 0.0,
 ) -> Design:
     """Design (or check) k_x, k_y and f_c from the inner-loop bandwidths [Hz], eqs. (26)-(28),
     and the reference's feasibility. Proposed gains are kept and checked; missing ones are
@@ -147,12 +155,15 @@ def design_gains(
     reference's worst cases (default: V_r = ``v_r_mps`` at ``omega_r_max_radps``); the bank is
     checked with a ``bank_limit_rad``, the airspeeds with an ``envelope_mps`` (v_min, v_max).
     ``ends``: (V, B_v, B_psi [Hz]) at each end of the airspeeds flown; the margins of the
-    gains there are reported, and one at or above its bound is a violation."""
+    gains there are reported, and one at or above its bound is a violation. ``gust_sigma_mps``:
+    the gusts' horizontal sigma, for the ``marginal`` warnings (``feasibility_margins``)."""
     _check_inputs(
         airspeed_bw_hz, heading_bw_hz, v_r_mps, separation, sampling_factor, fraction, wind_mps
     )
     _check_limits(envelope_mps, bank_limit_rad)
     proposed = kx is not None or ky is not None
+    demand = demand or ReferenceDemand.constant(v_r_mps, omega_r_max_radps)
+    lims = (envelope_mps, bank_limit_rad, wind_mps)
     kx = fraction * kx_bound(airspeed_bw_hz, separation) if kx is None else kx
     ky = fraction * ky_bound(heading_bw_hz, v_r_mps, separation) if ky is None else ky
     d = Design(
@@ -166,16 +177,15 @@ def design_gains(
         separation=separation,
         sampling_factor=sampling_factor,
         gains_source="proposed" if proposed else f"auto ({fraction:g} of each bound)",
-        demand=demand or ReferenceDemand.constant(v_r_mps, omega_r_max_radps),
+        demand=demand,
         bank_limit_rad=bank_limit_rad,
         envelope_mps=None if envelope_mps is None else tuple(envelope_mps),
         wind_mps=wind_mps,
         ends=tuple(end_margin(kx, ky, v, bv, bp, separation) for v, bv, bp in ends),
+        marginal=tuple(feasibility_margins(demand, *lims, gust_sigma_mps, bank_fraction_max)),
     )
     d.violations.extend(_gain_violations(d) + _rate_violations(d, fc_hz) + end_violations(d.ends))
-    d.violations.extend(
-        feasibility_violations(d.demand, envelope_mps, bank_limit_rad, wind_mps, bank_fraction_max)
-    )
+    d.violations.extend(feasibility_violations(demand, *lims, bank_fraction_max))
     d.violations.extend(_turn_rate_violations(d))
     return d
 

@@ -160,3 +160,60 @@ def _along_track_cost(d: ReferenceDemand, envelope_mps: tuple[float, float], win
         f": on the turn (V_r = {d.turn_v_r_mps:g} m/s, omega_r = {w:g} rad/s) each lap forces an "
         f"along-track excursion of {2 * plan.bound_m:.3g} m, +-{plan.bound_m:.3g} m at best"
     )
+
+
+def feasibility_margins(
+    d: ReferenceDemand,
+    envelope_mps: tuple[float, float] | None,
+    bank_limit_rad: float | None,
+    wind_mps: float,
+    gust_sigma_mps: float,
+    bank_fraction_max: float,
+) -> list[str]:
+    """The ``marginal`` lines: demands within their limit by less than 2 sigma of the gusts.
+
+    Sigma is the turbulence's horizontal intensity (a Gaussian gust passes 2 sigma 2.3 % of
+    the time on one side). Checked:
+
+    - the envelope against V_r -+ (|W| + 2 sigma): the air-relative speeds of the schedule
+      downwind and upwind, with the gusts on top;
+    - the bank against atan(V_g,max omega_r / g) with V_g,max = V_r + |W| + 2 sigma: the
+      largest ground speed on the turn (a law that flies V_r through the air makes V_r + |W|
+      over the ground downwind), plus the gusts.
+
+    A demand already beyond its limit is a violation (``feasibility_violations``), not
+    marginal. Without gusts (sigma = 0) nothing is marginal."""
+    if not (math.isfinite(gust_sigma_mps) and gust_sigma_mps >= 0):
+        raise ValueError(f"gust_sigma_mps must be a finite speed >= 0, got {gust_sigma_mps}")
+    if gust_sigma_mps == 0.0:
+        return []
+    two_sigma = 2.0 * gust_sigma_mps
+    out = []
+    gust = f"2 sigma = {two_sigma:.3g} m/s of gusts"
+    if envelope_mps is not None:
+        lo, hi = envelope_mps
+        env = f"the airspeed envelope [{lo:g}, {hi:g}] m/s"
+        need_lo, need_hi = d.v_r_min_mps - wind_mps, d.v_r_max_mps + wind_mps
+        if need_lo >= lo and need_lo - two_sigma < lo:
+            out.append(
+                f"marginal: V_r - |W| = {need_lo:.3g} m/s is only {need_lo - lo:.3g} m/s above "
+                f"{env}, less than {gust}: V_c saturates at v_min in the gusts"
+            )
+        if need_hi <= hi and need_hi + two_sigma > hi:
+            out.append(
+                f"marginal: V_r + |W| = {need_hi:.3g} m/s is only {hi - need_hi:.3g} m/s below "
+                f"{env}, less than {gust}: V_c saturates at v_max in the gusts"
+            )
+    if bank_limit_rad is not None and d.turn_omega_r_radps != 0.0:
+        allowed = bank_fraction_max * bank_limit_rad
+        v_g_max = d.turn_v_r_mps + wind_mps
+        bank = math.atan(v_g_max * abs(d.turn_omega_r_radps) / G_MPS2)
+        bank_gust = math.atan((v_g_max + two_sigma) * abs(d.turn_omega_r_radps) / G_MPS2)
+        if bank <= allowed < bank_gust:
+            out.append(
+                f"marginal: the turn at the largest ground speed V_r + |W| = {v_g_max:.3g} m/s "
+                f"banks {math.degrees(bank):.1f} deg, and {math.degrees(bank_gust):.1f} deg "
+                f"with {gust}: above {bank_fraction_max:.0%} of the autopilot's "
+                f"{math.degrees(bank_limit_rad):g} deg bank limit"
+            )
+    return out

@@ -25,6 +25,20 @@ angle), and the heading autopilot's bank atan(V_a psi' / g) is then atan(V_g ome
 g): the lateral acceleration V_g omega_r of the ground turn, less its share along the air
 velocity (which changes the airspeed, not the heading). In calm air every formula here is the
 paper's (tests/unit/test_low2010_wind.py).
+
+When the wind beats the aircraft. Along a course the envelope also gives the ground speeds
+of the nose held INTO the wind, W_par - sqrt(A^2 - W_perp^2), wherever the tail wind W_par
+exceeds sqrt(v_min^2 - W_perp^2): a tail wind too strong for v_min is flown at the least
+ground speed, heading into the wind (40 m/s of tail wind at v_min 20 m/s: 20 m/s over the
+ground, not the 60 m/s of the nose downwind). Where no airspeed of the envelope gives
+forward progress along the course (a crosswind or a head wind above v_max) the course cannot
+be held, and the law takes the least drift, NPFG's bearing feasibility pushed to its end:
+nose straight into the wind at v_max, drifting at |W| - v_max. And where the wind is at or
+above v_max no closed path and no schedule can be kept (every course upwind is lost, and a
+chase downwind is a one-way trip): the law then asks the least ground speed along every
+course it can hold (measured on the paper's circle, 300 s: 5.2 m/s of net drift in a 40 m/s
+wind on the kinematic aircraft, the floor |W| - v_max being 5 m/s). ``course_held`` and
+``speed_held`` say which held; ``tracker.flight.events`` reports the time spent without.
 """
 
 from __future__ import annotations
@@ -55,7 +69,8 @@ class WindCommand(NamedTuple):
     airspeed_cmd_unsat_mps: float  # the airspeed eq. (22) asks; negative: behind W_par
     psi_cmd_rad: float  # the air velocity's direction, continuous (unwrapped)
     heading_rate_ff_radps: float  # psi' of the ground turn at omega_r in this wind
-    course_held: bool  # False: the crosswind exceeds the airspeed, chi_c cannot be flown
+    course_held: bool  # False: no airspeed gives forward progress along chi_c (least drift)
+    speed_held: bool = True  # False: even v_min flies the course faster than asked
 
     @property
     def saturated(self) -> bool:
@@ -114,27 +129,47 @@ def along_path(ref: ReferencePose, arc_m: float) -> ReferencePose:
 class _Speed(NamedTuple):
     """The envelope's verdict on a ground-speed command along a course."""
 
-    v_g_mps: float
+    v_g_mps: float  # the ground speed along the course (its projection where not held)
     airspeed_mps: float
     airspeed_unsat_mps: float
-    held: bool
+    held: bool  # the course can be flown with forward progress
     w_par_mps: float
     w_perp_mps: float
+    speed_held: bool = True  # False: even v_min downwind is faster than asked
 
 
 def _clip_along(v_g_unsat: float, chi_rad: float, wind_ne: tuple[float, float], env) -> _Speed:
     """The path-first rule: keep the course, clip the ground speed along it to what the
-    envelope allows there."""
+    envelope allows there (module docstring, "When the wind beats the aircraft").
+
+    Along the course the envelope gives two sets of ground speeds: nose along the course,
+    [W_par + s(v_min), W_par + s(v_max)], and, where the tail wind W_par exceeds s(v_min),
+    nose into the wind, [max(0, W_par - s(v_max)), W_par - s(v_min)], s(A) = sqrt(A^2 -
+    W_perp^2). The one nearer the asked ground speed is taken: a tail wind too strong for
+    v_min flies the least ground speed, heading into the wind. Where neither set holds a
+    forward ground speed (a crosswind above v_max, or a head wind above it) the course
+    cannot be held: ``held`` is False and the caller takes the least drift."""
     c, s = math.cos(chi_rad), math.sin(chi_rad)
     w_par, w_perp = c * wind_ne[0] + s * wind_ne[1], -s * wind_ne[0] + c * wind_ne[1]
     a_unsat = _signed_airspeed(v_g_unsat, w_par, w_perp)
     a_cmd = env.clip(a_unsat)
     if a_cmd == a_unsat:
         return _Speed(v_g_unsat, a_cmd, a_unsat, True, w_par, w_perp)
-    v_g = ground_speed_at_airspeed(a_cmd, w_par, w_perp)
-    if math.isnan(v_g):
-        return _Speed(w_par, a_cmd, a_unsat, False, w_par, w_perp)
-    return _Speed(v_g, a_cmd, a_unsat, True, w_par, w_perp)
+    d_max = env.v_max_mps * env.v_max_mps - w_perp * w_perp
+    if d_max < 0.0 or w_par + math.sqrt(d_max) <= 0.0:  # no forward progress along chi
+        # into the wind at v_max (|W| >= v_max here): the ground velocity (|W| - v_max) W^
+        g_along = w_par * (1.0 - env.v_max_mps / math.hypot(w_par, w_perp))
+        return _Speed(g_along, env.v_max_mps, a_unsat, False, w_par, w_perp, False)
+    s_max = math.sqrt(d_max)
+    s_min = math.sqrt(max(env.v_min_mps * env.v_min_mps - w_perp * w_perp, 0.0))
+    g = min(max(v_g_unsat, w_par + s_min), w_par + s_max)  # nose along the course
+    speed_held = v_g_unsat >= w_par + s_min
+    if not speed_held and w_par - s_min > 0.0:  # nose into the wind: the least ground speed
+        g_back = min(max(v_g_unsat, max(w_par - s_max, 0.0)), w_par - s_min)
+        if abs(g_back - v_g_unsat) < abs(g - v_g_unsat):
+            g = g_back
+    a = env.clip(math.hypot(g - w_par, w_perp))  # |g c^ - W|, inside the envelope
+    return _Speed(g, a, a_unsat, True, w_par, w_perp, speed_held)
 
 
 def wind_commands(
@@ -154,14 +189,15 @@ def wind_commands(
     v_ff = ref.v_mps * math.cos(err.psi_e_rad) / (1.0 + plan.slope)
     v_g_unsat = gains.k_x * (err.x_e_m - plan.target_m) + v_ff
     chi_c = ref.psi_rad + math.atan(gains.k_y * err.y_e_m)
-    sp = _clip_along(v_g_unsat, chi_c, wind_ne_mps, envelope)
+    beaten = math.hypot(w_n, w_e) >= envelope.v_max_mps
+    sp = _clip_along(0.0 if beaten else v_g_unsat, chi_c, wind_ne_mps, envelope)
     # the along-track error the speed cannot remove (the plan's and the envelope's) must not
     # turn the course: eq. (23) is taken to the reference moved that far along its path
     shift_m = (sp.v_g_mps - v_g_unsat) / gains.k_x - plan.target_m  # 0 when unclipped
     if shift_m != 0.0:
         virtual = along_path(ref, shift_m)
         chi_c = virtual.psi_rad + math.atan(gains.k_y * tracking_error(virtual, pose).y_e_m)
-        sp = _clip_along(v_g_unsat, chi_c, wind_ne_mps, envelope)
+        sp = _clip_along(0.0 if beaten else v_g_unsat, chi_c, wind_ne_mps, envelope)
     c, s = math.cos(chi_c), math.sin(chi_c)
     v_g_ne = (sp.v_g_mps * c, sp.v_g_mps * s)
     if w_n == 0.0 and w_e == 0.0:
@@ -169,8 +205,8 @@ def wind_commands(
     elif sp.held:
         v_a_ne = (v_g_ne[0] - w_n, v_g_ne[1] - w_e)
         psi_c = math.atan2(v_a_ne[1], v_a_ne[0])
-    else:  # the best the envelope can do: head straight into the crosswind
-        psi_c = chi_c - math.copysign(0.5 * math.pi, sp.w_perp_mps)
+    else:  # the least drift: straight into the wind at v_max (|W| >= v_max here)
+        psi_c = math.atan2(-w_e, -w_n)
         v_a_ne = (sp.airspeed_mps * math.cos(psi_c), sp.airspeed_mps * math.sin(psi_c))
         v_g_ne = (v_a_ne[0] + w_n, v_a_ne[1] + w_e)
     if psi_cmd_prev_rad is not None:
@@ -178,7 +214,16 @@ def wind_commands(
     psi_rate = heading_rate_radps(ref.omega_radps, v_g_ne, v_a_ne)
     a_unsat = _signed_airspeed(v_g_unsat, sp.w_par_mps, sp.w_perp_mps)
     return WindCommand(
-        err, sp.v_g_mps, v_g_unsat, chi_c, sp.airspeed_mps, a_unsat, psi_c, psi_rate, sp.held
+        err,
+        sp.v_g_mps,
+        v_g_unsat,
+        chi_c,
+        sp.airspeed_mps,
+        a_unsat,
+        psi_c,
+        psi_rate,
+        sp.held,
+        sp.speed_held and not beaten,
     )
 
 
@@ -197,8 +242,8 @@ class Low2010Wind:
     turn_rate_feedforward: bool = False
     name: str = "low2010_wind"
     saturation_note: str = (
-        "the course is held and the ground speed along it clipped: the along-track error "
-        "absorbs what the envelope cannot give"
+        "the course is held where the envelope allows it and the ground speed along it "
+        "clipped: the along-track error absorbs what the envelope cannot give"
     )
 
     def command(
@@ -216,6 +261,12 @@ class Low2010Wind:
                 ref.v_mps, ref.omega_radps, wind, (env.v_min_mps, env.v_max_mps), theta_rad
             )
         return wind_commands(ref, pose, self.gains, env, wind, psi_cmd_prev_rad, plan)
+
+    def held(self, ref: ReferencePose, nav: NavEstimate) -> tuple[bool, bool]:
+        """(course held, ground speed held) of the sample ``command`` gives: what
+        ``tracker.flight.events`` reports when either is lost."""
+        w = self.command(ref, nav, None)
+        return w.course_held, w.speed_held
 
     def __call__(
         self, ref: ReferencePose, nav: NavEstimate, psi_cmd_prev_rad: float | None

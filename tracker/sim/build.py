@@ -137,8 +137,9 @@ def _design(scn: Scenario, gen: ReferenceGenerator, plant: Plant, env: Envelope)
         demand=reference_demand(gen.u.segments),
         envelope_mps=(env.v_min_mps, env.v_max_mps),
         bank_limit_rad=plant.bank_limit_rad,
-        wind_mps=math.hypot(scn.wind.north_mps, scn.wind.east_mps),
+        wind_mps=math.hypot(*scn.wind.horizontal_at_mps(scn.altitude_m)),  # shear: at height
         ends=plant.bandwidth_ends,
+        gust_sigma_mps=scn.turbulence.sigmas_mps(scn.altitude_m)[0],  # horizontal
     )
 
 

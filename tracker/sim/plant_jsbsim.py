@@ -95,7 +95,8 @@ def trimmed_start(scn: Scenario, ac, pose: PoseMeasurement, v0_mps: float, seed:
     # (which zero JSBSim's wind) and places the trimmed, air-relative state in it with
     # ground velocity = air + wind (no start-up transient; aircraft/trim.py says why).
     w = scn.wind
-    ac.plant.set_wind_ned(w.north_mps, w.east_mps, w.down_mps)
+    w_n, w_e = w.horizontal_at_mps(scn.altitude_m - _terrain_m(ac.plant))  # shear: at the start
+    ac.plant.set_wind_ned(w_n, w_e, w.down_mps)
     try:
         s0 = ac.trim_and_start(pose.x_m, pose.y_m, scn.altitude_m, v0_mps, pose.psi_rad)
     except (TrimError, ValueError) as exc:  # ValueError: the solver met a non-finite residual
@@ -108,10 +109,36 @@ def trimmed_start(scn: Scenario, ac, pose: PoseMeasurement, v0_mps: float, seed:
         if not isinstance(exc, TrimError):
             why = f"cannot trim at {v0_mps:g} m/s, altitude_m {scn.altitude_m:g} ({why})"
         raise ScenarioError(f"initial: {why}; the initial airspeed is {where}") from None
-    if scn.turbulence.severity:  # after the trim: its random draws would perturb the trim
-        ac.plant.set_turbulence(scn.turbulence.severity, scn.turbulence.wind_at_20ft_mps, seed)
+    turb = scn.turbulence
+    if turb.index:  # after the trim: its random draws would perturb the trim
+        ac.plant.set_turbulence(turb.index, turb.w20_mps, seed)
+    ac.plant.schedule_atmosphere(*atmosphere_schedule(scn))
     ac.plant.check_wind()  # JSBSimError (loud) if JSBSim does not hold the wind now
     return s0
+
+
+def _terrain_m(plant) -> float:
+    """The ground's elevation under the aircraft (0 where JSBSim has none yet)."""
+    t = plant.terrain_m()
+    return t if math.isfinite(t) else 0.0
+
+
+def atmosphere_schedule(scn: Scenario):
+    """The scenario's discrete gust and wind shear as the adapter schedules them."""
+    from aircraft.jsbsim_atmosphere import Gust, Shear
+    from tracker.sim.atmosphere import shear_factor
+
+    g = scn.turbulence.gust
+    gust = None
+    if g is not None:
+        tick = math.ceil(g.start_s * scn.sim_hz - 1e-9)  # the first tick at or after start_s
+        gust = Gust(tick, g.rise_s, g.hold_s, g.decay_s, (g.north_mps, g.east_mps, g.down_mps))
+    w = scn.wind
+    shear = None
+    if w.shear is not None:
+        ref_m, z0_m = w.shear_args
+        shear = Shear((w.north_mps, w.east_mps), lambda h: shear_factor(h, ref_m, z0_m))
+    return gust, shear
 
 
 def build_jsbsim(

@@ -123,8 +123,6 @@ class Scenario(Frozen):
         integer_ratio(self.sim_hz, self.log.pose_hz, "sim_hz / log.pose_hz")
         if self.log.state_hz is not None:
             integer_ratio(self.sim_hz, self.log.state_hz, "sim_hz / log.state_hz")
-        if self.turbulence.severity and not self.turbulence.wind_at_20ft_mps:
-            raise ValueError("turbulence.wind_at_20ft_mps must be > 0 when severity > 0")
         if not self.duration_s > self.t_settle_s:
             raise ValueError(
                 f"duration_s ({self.duration_s:g} s) must be longer than t_settle_s "
@@ -148,7 +146,9 @@ class Scenario(Frozen):
         values pass, so a resolved scenario loads again)."""
         kinematic = self.aircraft == "kinematic"
         unused = (
-            (kinematic and self.turbulence.severity > 0, "turbulence.severity", "JSBSim only"),
+            (kinematic and self.turbulence.index > 0, "turbulence.severity", "JSBSim only"),
+            (kinematic and self.turbulence.gust is not None, "turbulence.gust", "JSBSim only"),
+            (kinematic and self.wind.shear is not None, "wind.shear", "JSBSim only"),
             (
                 kinematic and self.wind.down_mps != 0.0,
                 "wind.down_mps",

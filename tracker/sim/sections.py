@@ -7,12 +7,20 @@ assembles them and checks what spans sections (rates, which keys act on which ai
 from __future__ import annotations
 
 import math
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import Field, SerializeAsAny, model_validator
 
 from tracker.config import AIRSPEED_MAX_MPS, EnvelopeSpec, Frozen
 from tracker.reference.generator import Segment
+from tracker.sim.atmosphere import (
+    SHEAR_REF_HEIGHT_M,
+    SHEAR_ROUGHNESS_M,
+    level_wind_at_20ft_mps,
+    severity_index,
+    shear_factor,
+    turbulence_sigmas_mps,
+)
 from tracker.sim.registry import law_entry
 
 # Who flies a JSBSim airframe's inner loops: ``python`` (the profile's PID loops, ours) or
@@ -156,17 +164,109 @@ class NoiseSpecModel(Frozen):
     sigma_airspeed_mps: float = Field(0.5, ge=0, le=10)  # the airspeed sensor
 
 
+class ShearSpec(Frozen):
+    """Steady wind shear with height, MIL-F-8785C's log profile (``tracker.sim.atmosphere``):
+    the wind of ``wind`` blows at ``reference_height_m`` above the ground and scales by
+    ln(h / z0) / ln(h_ref / z0) at the height h the aircraft flies (followed every step)."""
+
+    reference_height_m: float = Field(SHEAR_REF_HEIGHT_M, gt=0, le=ALTITUDE_MAX_M)  # 20 ft
+    roughness_m: float = Field(SHEAR_ROUGHNESS_M, gt=0, le=100)  # z0: 2 ft; 0.15 ft terminal
+
+    @model_validator(mode="after")
+    def _order(self) -> ShearSpec:
+        if not self.roughness_m < self.reference_height_m:
+            raise ValueError(
+                f"roughness_m ({self.roughness_m:g} m) must be below reference_height_m "
+                f"({self.reference_height_m:g} m)"
+            )
+        return self
+
+
 class WindSpec(Frozen):
-    """Steady wind, NED m/s, the direction the air moves TOWARD."""
+    """Steady wind, NED m/s, the direction the air moves TOWARD; with ``shear`` it is the
+    wind at the shear's reference height."""
 
     north_mps: float = Field(0.0, ge=-MAX_WIND_MPS, le=MAX_WIND_MPS)
     east_mps: float = Field(0.0, ge=-MAX_WIND_MPS, le=MAX_WIND_MPS)
     down_mps: float = Field(0.0, ge=-MAX_WIND_MPS, le=MAX_WIND_MPS)
+    shear: ShearSpec | None = None
+
+    def horizontal_at_mps(self, height_m: float) -> tuple[float, float]:
+        """(north, east) of the steady wind at ``height_m`` above the ground."""
+        f = 1.0 if self.shear is None else shear_factor(height_m, *self.shear_args)
+        return self.north_mps * f, self.east_mps * f
+
+    @property
+    def shear_args(self) -> tuple[float, float]:
+        sh = self.shear
+        return (sh.reference_height_m, sh.roughness_m) if sh else (1.0, 0.5)
+
+
+class GustSpec(Frozen):
+    """MIL-F-8785C's discrete gust, 1 - cos (3.7.4), as JSBSim flies it: from ``start_s`` the
+    gust velocity rises as (1 - cos(pi t / rise_s)) / 2 to its peak, holds ``hold_s``, and
+    falls back the same way over ``decay_s``. The peak (north, east, down) m/s is the
+    direction the air moves toward, in the local frame, added to the steady wind."""
+
+    start_s: float = Field(ge=0, le=MAX_DURATION_S)
+    rise_s: float = Field(gt=0, le=600)  # a 10 min ramp is a change of wind, not a gust
+    hold_s: float = Field(0.0, ge=0, le=MAX_DURATION_S)
+    decay_s: float = Field(gt=0, le=600)
+    north_mps: float = Field(0.0, ge=-MAX_WIND_MPS, le=MAX_WIND_MPS)
+    east_mps: float = Field(0.0, ge=-MAX_WIND_MPS, le=MAX_WIND_MPS)
+    down_mps: float = Field(0.0, ge=-MAX_WIND_MPS, le=MAX_WIND_MPS)
+
+    @model_validator(mode="after")
+    def _some(self) -> GustSpec:
+        if self.magnitude_mps == 0.0:
+            raise ValueError("a gust needs a velocity: north_mps, east_mps or down_mps")
+        return self
+
+    @property
+    def magnitude_mps(self) -> float:
+        return math.sqrt(self.north_mps**2 + self.east_mps**2 + self.down_mps**2)
 
 
 class TurbulenceSpec(Frozen):
-    severity: int = Field(0, ge=0, le=7)  # Milspec Dryden: 3 light, 4 moderate, 6 severe
-    wind_at_20ft_mps: float = Field(0.0, ge=0, le=MAX_WIND_MPS)
+    """Milspec Dryden turbulence (``tracker.sim.atmosphere``). ``severity``: a level of
+    MIL-F-8785C (``light``, ``moderate``, ``severe``: the spec's intensity at every height)
+    or the probability-of-exceedance index 0-7 (0 off; 3, 4, 6 are the three levels).
+    ``wind_at_20ft_mps`` overrides the level's wind at 20 ft (light 15 kt, moderate 30 kt,
+    severe 45 kt), which alone sets the intensity at or below 1000 ft; the indices 1, 2, 5
+    and 7 need it. ``gust``: one discrete 1 - cos gust."""
+
+    severity: Literal["light", "moderate", "severe"] | Annotated[int, Field(ge=0, le=7)] = 0
+    wind_at_20ft_mps: float | None = Field(None, ge=0, le=MAX_WIND_MPS)  # None: the level's
+    gust: GustSpec | None = None
+
+    @model_validator(mode="after")
+    def _w20(self) -> TurbulenceSpec:
+        if self.index and self.wind_at_20ft_mps == 0.0:
+            raise ValueError("wind_at_20ft_mps must be > 0 when severity > 0")
+        if self.index and self.w20_mps is None:
+            raise ValueError(
+                f"wind_at_20ft_mps: severity {self.severity} has no wind at 20 ft in "
+                "MIL-F-8785C (light, moderate, severe: 3, 4, 6 do); give wind_at_20ft_mps"
+            )
+        return self
+
+    @property
+    def index(self) -> int:
+        """JSBSim's probability-of-exceedance index (0: off)."""
+        return severity_index(self.severity)
+
+    @property
+    def w20_mps(self) -> float | None:
+        """The wind at 20 ft the intensity comes from below 1000 ft."""
+        if self.wind_at_20ft_mps is not None:
+            return self.wind_at_20ft_mps
+        return level_wind_at_20ft_mps(self.index)
+
+    def sigmas_mps(self, height_m: float) -> tuple[float, float, float]:
+        """(sigma_u, sigma_v, sigma_w) at ``height_m`` (0 when off)."""
+        if not self.index:
+            return 0.0, 0.0, 0.0
+        return turbulence_sigmas_mps(self.index, self.w20_mps, height_m)
 
 
 class MetricsSpec(Frozen):
