@@ -154,7 +154,10 @@ def test_wind_reaches_the_feasibility_check():
         ([("metrics.converge_radius_m", -1)], "metrics.converge_radius_m"),
         ([("metrics.lost_radius_m", float("inf"))], "metrics.lost_radius_m"),
         ([("metrics.converge_radius_m", float("nan"))], "metrics.converge_radius_m"),
-        ([("metrics.converge_radius_m", 100)], "must be below lost_radius_m"),
+        (
+            [("metrics.converge_radius_m", 100), ("metrics.lost_radius_m", 50)],
+            "must be below lost_radius_m",
+        ),
         ([("metrics.bogus", 1)], "metrics.bogus"),
     ],
 )

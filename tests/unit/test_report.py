@@ -78,7 +78,7 @@ def test_report_json_is_strict_json_and_counts_only_finite_values(batch_dir, cap
     s = json.loads(capsys.readouterr().out, parse_constant=no_nan)
     assert s["runs"] == 7 and s["completed"] == 5
     # the verdict from the row, else from its metrics, else "none"
-    assert s["tracking"] == {"converged": 1, "not_converged": 1, "lost": 3, "none": 2}
+    assert s["tracking"] == {"converged": 1, "late": 0, "not_converged": 1, "lost": 3, "none": 2}
     assert s["convergence_rate"] == pytest.approx(1 / 7)
     m = s["metrics"]
     assert m["rms_pos_err_m"]["n"] == 1 and m["rms_pos_err_m"]["p50"] == 1.3
@@ -122,6 +122,7 @@ def test_a_results_file_from_before_the_verdict_gains_the_column_and_reads(tmp_p
     assert [x["tracking"] for x in db.rows()] == [None, "converged"]
     assert summarise(db.rows())["tracking"] == {
         "converged": 1,
+        "late": 0,
         "not_converged": 0,
         "lost": 0,
         "none": 1,

@@ -15,6 +15,8 @@ from tracker.reference.generator import Segment
 from tracker.sim.metrics import Recorder, analyse
 from tracker.sim.verdict import (
     CONVERGED,
+    INSIDE_FRACTION_MIN,
+    LATE,
     LOST,
     NOT_CONVERGED,
     held_episodes,
@@ -60,13 +62,53 @@ def test_given_a_steady_offset_outside_the_radius_when_judged_then_not_converged
     assert "10 m" in tr.reason
 
 
-def test_given_an_error_that_enters_the_radius_only_in_the_last_third_then_not_yet_converged():
-    t = times(200.0)  # window t >= 50: its last third starts at t = 150
-    e = np.where(t < 180.0, 15.0, 5.0)
-    tr = judge(t, e)
-    assert tr.verdict == NOT_CONVERGED and tr.time_to_converge_s == pytest.approx(180.0)
-    e = np.where(t < 140.0, 15.0, 5.0)
-    assert judge(t, e).verdict == CONVERGED
+def test_given_an_error_that_enters_the_radius_late_in_the_window_then_late_not_converged():
+    """GIVEN an error that stays inside R_c from t = 140 s or 180 s of the window t >= 50 s
+    (outside it for 60 % or 87 % of the window), WHEN judged, THEN ``late`` with its entry
+    time and share outside: not ``converged``, which is said only of a run inside R_c for
+    (nearly) all of the window (the k_x at 6x its bound case: converged "from t = 220.8 s"
+    of a 100-300 s window before)."""
+    t = times(200.0)
+    for t_in, share in ((180.0, "87%"), (140.0, "60%")):
+        e = np.where(t < t_in, 15.0, 5.0)
+        tr = judge(t, e)
+        assert tr.verdict == LATE and tr.time_to_converge_s == pytest.approx(t_in)
+        assert f"from t = {t_in:.2f} s" in tr.reason and f"outside it for {share}" in tr.reason
+
+
+def test_converged_means_inside_the_radius_for_nearly_all_of_the_window():
+    """GIVEN entries into R_c just before and just after 5 % of the window t >= 50 s has
+    passed (the 95 % rule), WHEN judged, THEN converged, then late."""
+    t = times(250.0)  # window 50-250 s: 5 % is 10 s
+    assert judge(t, np.where(t < 59.0, 15.0, 5.0)).verdict == CONVERGED
+    assert judge(t, np.where(t < 61.0, 15.0, 5.0)).verdict == LATE
+    assert INSIDE_FRACTION_MIN == 0.95
+
+
+def test_the_path_verdict_judges_the_path_error_with_the_same_rules():
+    """GIVEN a path error inside R_c while the along-track error grows (a path-following law
+    that lets the schedule go), WHEN analysed, THEN the trajectory verdict is lost and the
+    path verdict converged, each recomputed from the columns by another route."""
+    t = times(300.0)
+    psi = 0.05 * t  # the reference on a 500 m circle, the aircraft on it but behind by 0.3 m/s
+    lag = 0.3 * t / 500.0
+    cols = {k: np.zeros(t.size) for k in Recorder(1).arrays()}
+    cols["t_s"] = t
+    cols["x_r_m"], cols["y_r_m"], cols["psi_r_rad"] = (
+        500 * np.sin(psi),
+        500 - 500 * np.cos(psi),
+        psi,
+    )
+    cols["x_m"], cols["y_m"] = (
+        500 * np.sin(psi - lag),
+        500 - 500 * np.cos(psi - lag) + 2.0 * np.sin(t),
+    )
+    d = np.hypot(cols["x_r_m"] - cols["x_m"], cols["y_r_m"] - cols["y_m"])
+    cols["x_e_true_m"], cols["y_e_true_m"] = d, np.zeros(t.size)
+    a = analyse(cols, 50.0, converge_radius_m=R_C, lost_radius_m=R_L)
+    assert a.tracking.verdict == LOST and a.tracking.lost_by == "growth" and d[-1] > 5 * R_C
+    assert a.path.verdict == CONVERGED and a.metrics.path_tracking == CONVERGED
+    assert "path error" in a.path.reason
 
 
 def test_given_an_error_that_leaves_the_lost_radius_after_being_inside_then_lost_at_that_sample():

@@ -119,8 +119,11 @@ def law_summary(rows: list[dict]) -> dict:
         d["max"] = float(v.max()) if v.size else None
         metrics[name] = d
     counts = {k: 0 for k in VERDICTS}
+    path = {k: 0 for k in VERDICTS}
     for r in rows:
         counts[verdict(r)] = counts.get(verdict(r), 0) + 1
+        pv = (r.get("metrics") or {}).get("path_tracking") or "none"
+        path[pv] = path.get(pv, 0) + 1
     failures: dict[str, int] = {}
     for r in rows:
         if r["status"] != "completed":
@@ -130,6 +133,7 @@ def law_summary(rows: list[dict]) -> dict:
         "runs": len(rows),
         "completed": len(ok),
         "tracking": counts,
+        "path_tracking": path,
         "metrics": metrics,
         "failures": failures,
     }
@@ -148,21 +152,26 @@ def print_table(table: dict) -> None:
             return "-"
         return f"{d['p50']:.3g} ({d['p90']:.3g})"
 
-    heads = ["law", "runs", "converged"] + [h for _, h in STATS]
+    heads = ["law", "runs", "converged", "path conv."] + [h for _, h in STATS]
     rows = []
     for law in table["laws"]:
         s = table[law]
         t = s["tracking"]
         conv = f"{t.get('converged', 0)}/{s['runs']}"
-        rows.append([law, str(s["runs"]), conv] + [cell(s["metrics"][m]) for m, _ in STATS])
+        path = f"{s.get('path_tracking', {}).get('converged', 0)}/{s['runs']}"
+        rows.append([law, str(s["runs"]), conv, path] + [cell(s["metrics"][m]) for m, _ in STATS])
     widths = [max(len(r[i]) for r in [heads, *rows]) for i in range(len(heads))]
     print("  ".join(h.ljust(w) for h, w in zip(heads, widths, strict=True)))
     for r in rows:
         print("  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)))
-    print("cells: median over the runs (90th percentile); converged: runs with that verdict")
+    print(
+        "cells: median over the runs (90th percentile); converged: runs with that verdict on "
+        "the trajectory (the true position error), path conv.: on the path (its error)"
+    )
     for law in table["laws"]:
-        t = table[law]["tracking"]
+        t, pt = table[law]["tracking"], table[law].get("path_tracking", {})
         print(f"  {law}: " + ", ".join(f"{k} {v}" for k, v in t.items()))
+        print(f"  {law} path: " + ", ".join(f"{k} {v}" for k, v in pt.items()))
         for reason, n in table[law].get("failures", {}).items():
             print(f"    {n} x {reason}")
 

@@ -64,7 +64,7 @@ def _rows(s: RunSummary, out: Path) -> list[tuple[str, str]]:
     nan = float("nan")
     get = (lambda name: getattr(m, name)) if m else (lambda name: nan)
     conv = m.time_to_converge_s if m else None
-    r_c = s.resolved_scenario["metrics"]["converge_radius_m"]
+    r_c = m.converge_radius_m if m else float("nan")
     d, g = s.design, s.gains
     rows = [
         ("status", s.status + (f" ({s.reason})" if s.reason else "")),
@@ -108,7 +108,11 @@ def _rows(s: RunSummary, out: Path) -> list[tuple[str, str]]:
 
 def verdict_line(s: RunSummary) -> str:
     """The tracking verdict on its own line (the exit status does not carry it)."""
-    return f"tracking: {(s.tracking or 'unknown').upper()} ({s.tracking_reason})"
+    path = s.metrics.path_tracking if s.metrics else None
+    return (
+        f"tracking: {(s.tracking or 'unknown').upper()} ({s.tracking_reason})\n"
+        f"path: {(path or 'unknown').upper()} ({s.path_tracking_reason})"
+    )
 
 
 def _bank_frac(frac: float) -> str:

@@ -89,6 +89,9 @@ def log_analysis(mcap: McapLogger, a: Analysis, t_end_s: float, what: dict[str, 
         mcap.event(tr.lost_at_s, "error", f"track lost: {tr.reason}")
     level = {CONVERGED: "info", LOST: "error"}.get(tr.verdict, "warning")
     mcap.event(t_end_s, level, f"tracking {tr.verdict}: {tr.reason}")
+    if a.path is not None:  # the path verdict beside it (the path error, whatever the timing)
+        level = {CONVERGED: "info", LOST: "error"}.get(a.path.verdict, "warning")
+        mcap.event(t_end_s, level, f"path {a.path.verdict}: {a.path.reason}")
 
 
 class HeldRecorder(Observer):

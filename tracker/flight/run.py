@@ -174,8 +174,8 @@ def _judge(b: Built, scn: Scenario, f: _Flight, cols: dict) -> Analysis | None:
         a = analyse(
             cols,
             scn.t_settle_s,
-            converge_radius_m=scn.metrics.converge_radius_m,
-            lost_radius_m=scn.metrics.lost_radius_m,
+            converge_radius_m=scn.verdict_radii_m[0],
+            lost_radius_m=scn.verdict_radii_m[1],
             bank=f.bank.arrays() if f.bank else None,
             bank_limit_rad=b.bank_limit_rad,
         )

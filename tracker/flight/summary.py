@@ -43,6 +43,12 @@ class RunSummary:
     def tracking_reason(self) -> str:
         return self.analysis.tracking.reason if self.analysis else "no control sample"
 
+    @property
+    def path_tracking_reason(self) -> str:
+        """The path verdict's reason (tracker.sim.verdict): the path error, whatever the timing."""
+        a = self.analysis
+        return a.path.reason if a and a.path else "no control sample"
+
     def to_dict(self) -> dict:
         a = self.analysis
         d = {
@@ -51,6 +57,8 @@ class RunSummary:
             "reason": self.reason,
             "tracking": self.tracking,
             "tracking_reason": self.tracking_reason,
+            "path_tracking": a.metrics.path_tracking if a else None,
+            "path_tracking_reason": self.path_tracking_reason,
             "saturations": [asdict(x) for x in a.saturations] if a else [],
             "seed": self.seed,
             "sim_time_s": self.sim_time_s,

@@ -12,6 +12,7 @@ from tracker.messages import AircraftState, TrackerSample
 from tracker.sim.loop import Observer
 from tracker.sim.path_error import path_distance_m
 from tracker.sim.verdict import (
+    PATH,
     SATURATION_HOLD_S,
     Episode,
     Tracking,
@@ -131,6 +132,8 @@ class Metrics:
     # navigation: what the law was given against the truth (the estimate's error)
     rms_nav_pos_err_m: float = math.nan
     rms_nav_psi_err_rad: float = math.nan
+    # the path verdict: the same rules on the path error (tracker.sim.verdict)
+    path_tracking: str | None = None
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -143,6 +146,7 @@ class Analysis:
     metrics: Metrics
     tracking: Tracking
     saturations: list[Saturation]
+    path: Tracking | None = None  # the path verdict
 
 
 def _wrap(a: np.ndarray) -> np.ndarray:
@@ -219,6 +223,7 @@ def analyse(
     along = along_track_m(cols)
     w = t >= t_settle_s
     tr = tracking_verdict(t, pos, t_settle_s, converge_radius_m, lost_radius_m)
+    pt = tracking_verdict(t, path, t_settle_s, converge_radius_m, lost_radius_m, PATH)
     vc_sat = cols["v_cmd_mps"] != cols["v_cmd_unsat_mps"]
     sats, bank_frac = _saturations(t, vc_sat, bank, bank_limit_rad, t_settle_s, hold_s)
     bank_rate, throttle_std = control_activity(bank, t_settle_s)
@@ -248,5 +253,6 @@ def analyse(
             np.hypot(cols["x_meas_m"] - cols["x_m"], cols["y_meas_m"] - cols["y_m"])[w]
         ),
         rms_nav_psi_err_rad=_rms(_wrap(cols["psi_meas_rad"] - cols["psi_rad"])[w]),
+        path_tracking=pt.verdict,
     )
-    return Analysis(m, tr, sats)
+    return Analysis(m, tr, sats, pt)

@@ -129,6 +129,11 @@ class Scenario(Frozen):
                 f"({self.t_settle_s:g} s), from which the metrics are computed"
             )
         self._only_where_it_acts()
+        r_c, r_l = self.verdict_radii_m
+        if not r_c < r_l:
+            raise ValueError(
+                f"metrics: converge_radius_m ({r_c:g} m) must be below lost_radius_m ({r_l:g} m)"
+            )
         return self
 
     def _sizes(self) -> None:
@@ -174,6 +179,13 @@ class Scenario(Frozen):
                 "tracker.wind_estimate: has no effect with navigation.estimator ekf, which "
                 "estimates the wind itself (only truth replaces its estimate)"
             )
+
+    @property
+    def verdict_radii_m(self) -> tuple[float, float]:
+        """(R_c, R_l) of the verdicts (``MetricsSpec.radii_m``): the GPS's noise is the
+        larger of its two sigmas."""
+        gps = self.navigation.gps
+        return self.metrics.radii_m(max(gps.sigma_x_m, gps.sigma_y_m))
 
     @property
     def rates(self) -> Rates:

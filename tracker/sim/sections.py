@@ -2,6 +2,7 @@
 
 Units are in the key names; degrees only where a key ends in ``_deg``. ``tracker.sim.scenario``
 assembles them and checks what spans sections (rates, which keys act on which aircraft).
+Over 300 lines: one small model per section, side by side, each with its ranges' reasons.
 """
 
 from __future__ import annotations
@@ -269,16 +270,33 @@ class TurbulenceSpec(Frozen):
         return turbulence_sigmas_mps(self.index, self.w20_mps, height_m)
 
 
-class MetricsSpec(Frozen):
-    """How a run is judged (``tracker.sim.verdict``): the true position error must stay below
-    ``converge_radius_m`` to have converged; above ``lost_radius_m`` after being inside it,
-    the track is lost."""
+CONVERGE_RADIUS_MIN_M = 10.0  # the default R_c where the GPS noise is small
+GPS_SIGMAS = 3.0  # the default R_c: 3 sigma of the GPS noise (a law cannot beat its fixes)
+LOST_OVER_CONVERGE = 10.0  # the default R_l: 10 R_c
 
-    converge_radius_m: float = Field(10.0, gt=0, le=MAX_POSITION_M)
-    lost_radius_m: float = Field(100.0, gt=0, le=MAX_POSITION_M)
+
+class MetricsSpec(Frozen):
+    """How a run is judged (``tracker.sim.verdict``): the error must stay below
+    ``converge_radius_m`` to have converged; above ``lost_radius_m`` after being inside it,
+    the track is lost. The trajectory verdict judges the true position error, the path
+    verdict the path error, with the same radii. Not given, they come from the scenario
+    (``radii_m``): R_c = max(10 m, 3 sigma of the GPS noise), R_l = 10 R_c."""
+
+    converge_radius_m: float | None = Field(None, gt=0, le=MAX_POSITION_M)
+    lost_radius_m: float | None = Field(None, gt=0, le=MAX_POSITION_M)
+
+    def radii_m(self, gps_sigma_m: float) -> tuple[float, float]:
+        """(R_c, R_l): the keys, or their defaults for a GPS noise of ``gps_sigma_m``."""
+        r_c = self.converge_radius_m
+        if r_c is None:
+            r_c = max(CONVERGE_RADIUS_MIN_M, GPS_SIGMAS * gps_sigma_m)
+        r_l = LOST_OVER_CONVERGE * r_c if self.lost_radius_m is None else self.lost_radius_m
+        return r_c, r_l
 
     @model_validator(mode="after")
     def _order(self) -> MetricsSpec:
+        if None in (self.converge_radius_m, self.lost_radius_m):
+            return self  # checked with the derived one (Scenario.verdict_radii_m)
         if not self.converge_radius_m < self.lost_radius_m:
             raise ValueError(
                 f"converge_radius_m ({self.converge_radius_m:g} m) must be below "

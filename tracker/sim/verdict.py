@@ -6,10 +6,20 @@ Verdicts, on the true position error e(t) = ||(x_e, y_e)|| at the control sample
 - ``lost``: e exceeds the lost radius R_l after having been within it (e <= R_l at some earlier
   sample; a run that starts farther out is judged by the growth rule alone), or e grows
   without bound over the evaluation window t >= t_settle_s (below).
-- ``converged``: not lost, and e stays below the convergence radius R_c from some time on: at
-  the latest from the start of the last third of the evaluation window (so a run that
-  enters the radius only in its last moments has not shown that it stays there).
-- ``not_converged``: neither (bounded, but not inside R_c: e.g. a steady cross-track offset).
+- ``converged``: not lost, e below the convergence radius R_c at the end, and inside it for
+  (nearly) all of the evaluation window t >= t_settle_s, the entry time the scenario states:
+  at least ``INSIDE_FRACTION_MIN`` (95 %) of its samples. A count of ``converged`` runs is
+  then a count of runs that tracked within R_c over the window, as a reader takes it.
+- ``late``: not lost, and e stays below R_c from some time on to the end, but entered it too
+  late in the window to be ``converged`` (the reason says from when, and the share of the
+  window spent outside).
+- ``not_converged``: none of these (bounded, but not inside R_c at the end: e.g. a steady
+  cross-track offset).
+
+The same rules judge the PATH error (the distance to the reference path whatever the
+timing, ``tracker.sim.path_error``) with the same radii: the path verdict, beside the
+trajectory verdict, so a path-following law that holds the path and lets the schedule go
+reads as what it is (path ``converged``, trajectory ``lost``).
 
 "Grows without bound" cannot be seen in a finite record; the stand-in used here: split the
 evaluation window into three equal spans of time with mean errors m1, m2, m3 (each span needs
@@ -31,8 +41,10 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-CONVERGED, NOT_CONVERGED, LOST = "converged", "not_converged", "lost"
-VERDICTS = (CONVERGED, NOT_CONVERGED, LOST)
+CONVERGED, LATE, NOT_CONVERGED, LOST = "converged", "late", "not_converged", "lost"
+VERDICTS = (CONVERGED, LATE, NOT_CONVERGED, LOST)
+INSIDE_FRACTION_MIN = 0.95  # "nearly all" of the window inside R_c: converged
+TRUE_POSITION, PATH = "true position error", "path error"  # what a verdict judges
 MIN_SAMPLES_PER_SPAN = 2
 SATURATION_HOLD_S = 2.0  # a saturation held longer than this is reported as an event
 
@@ -104,8 +116,10 @@ def tracking_verdict(
     t_settle_s: float,
     converge_radius_m: float,
     lost_radius_m: float,
+    what: str = TRUE_POSITION,
 ) -> Tracking:
-    """The verdict on a run from its true position error ``err_m`` at times ``t_s``."""
+    """The verdict on a run from its error ``err_m`` at times ``t_s``: the true position
+    error (the trajectory verdict) or the path error (``what = PATH``)."""
     t_s, err_m = np.asarray(t_s, float), np.asarray(err_m, float)
     t_conv = time_to_converge(t_s, err_m, converge_radius_m)
     w = t_s >= t_settle_s
@@ -114,7 +128,7 @@ def tracking_verdict(
     t_left = left_radius(t_s, err_m, lost_radius_m)
     if t_left is not None:
         reason = (
-            f"true position error above the lost radius {lost_radius_m:g} m from t = "
+            f"{what} above the lost radius {lost_radius_m:g} m from t = "
             f"{t_left:.2f} s, after being inside it"
         )
         return Tracking(LOST, reason, t_left, "radius", t_conv, means)
@@ -123,28 +137,30 @@ def tracking_verdict(
         level_m = m1 + converge_radius_m
         i = int(np.argmax(ew > level_m))
         reason = (
-            f"true position error grows without bound over t >= {t_settle_s:g} s (mean "
+            f"{what} grows without bound over t >= {t_settle_s:g} s (mean "
             f"{m1:.1f} -> {m2:.1f} -> {m3:.1f} m over its thirds); above {level_m:.1f} m "
             f"from t = {tw[i]:.2f} s"
         )
         return Tracking(LOST, reason, float(tw[i]), "growth", t_conv, means)
-    # the stretch inside R_c must cover at least the last third of the window
-    t_hold = float(tw[0] + 2.0 * (tw[-1] - tw[0]) / 3.0) if tw.size else math.inf
-    if t_conv is not None and t_conv <= t_hold:
-        reason = f"true position error below {converge_radius_m:g} m from t = {t_conv:.2f} s on"
+    inside = float(np.mean(ew < converge_radius_m)) if ew.size else 0.0  # NaN: outside
+    if t_conv is not None and inside >= INSIDE_FRACTION_MIN:
+        reason = (
+            f"{what} below {converge_radius_m:g} m for {inside:.1%} of t >= {t_settle_s:g} s "
+            f"(and from t = {t_conv:.2f} s on)"
+        )
         return Tracking(CONVERGED, reason, None, None, t_conv, means)
     if t_conv is not None:
         reason = (
-            f"true position error below {converge_radius_m:g} m only from t = {t_conv:.2f} s, "
-            f"in the last third of t >= {t_settle_s:g} s"
+            f"{what} below {converge_radius_m:g} m only from t = {t_conv:.2f} s: outside it for "
+            f"{1.0 - inside:.0%} of t >= {t_settle_s:g} s"
         )
-    else:
-        finite = ew[np.isfinite(ew)] if ew.size else err_m[np.isfinite(err_m)]
-        tail = f", {finite.min():.1f} to {finite.max():.1f} m" if finite.size else ""
-        reason = (
-            f"true position error bounded but not below {converge_radius_m:g} m at the end "
-            f"(t >= {t_settle_s:g} s{tail})"
-        )
+        return Tracking(LATE, reason, None, None, t_conv, means)
+    finite = ew[np.isfinite(ew)] if ew.size else err_m[np.isfinite(err_m)]
+    tail = f", {finite.min():.1f} to {finite.max():.1f} m" if finite.size else ""
+    reason = (
+        f"{what} bounded but not below {converge_radius_m:g} m at the end "
+        f"(t >= {t_settle_s:g} s{tail})"
+    )
     return Tracking(NOT_CONVERGED, reason, None, None, t_conv, means)
 
 
