@@ -179,3 +179,81 @@ def test_the_heading_rate_of_a_ground_turn_in_wind():
         crab = psi(0.0) - chi
         v_a = math.hypot(*a)
         assert numeric == pytest.approx(omega * v_g * math.cos(crab) / v_a, rel=1e-6)
+
+
+# --- when the wind beats the aircraft ----------------------------------------------------------
+
+NARROW = Envelope(20.0, 35.0)
+
+
+def _flown(w, wind):
+    """The ground velocity the commands fly: air velocity (V_c, psi_c) + wind."""
+    return (
+        w.airspeed_cmd_mps * math.cos(w.psi_cmd_rad) + wind[0],
+        w.airspeed_cmd_mps * math.sin(w.psi_cmd_rad) + wind[1],
+    )
+
+
+def test_a_tail_wind_stronger_than_v_min_is_flown_at_the_least_ground_speed_nose_into_it():
+    """GIVEN a 30 m/s tail wind on a straight reference at 25 m/s (the slowest nose-forward
+    flight, v_min + W = 50 m/s, is twice the schedule), WHEN the law commands, THEN it heads
+    INTO the wind at v_min: 30 - 20 = 10 m/s over the ground along the course, the nearer of
+    the two speeds the envelope gives there (10 and 50 m/s) to the 25 m/s asked, and says the
+    ground speed was not held."""
+    ref = ReferencePose(0.0, 0.0, 0.0, 0.0, 25.0, 0.0)
+    pose = PoseMeasurement(0.0, 0.0, 0.0)
+    wind = (30.0, 0.0)
+    w = wind_commands(ref, pose, GAINS, NARROW, wind)
+    assert w.course_held and not w.speed_held
+    assert w.airspeed_cmd_mps == pytest.approx(20.0) and w.v_g_cmd_mps == pytest.approx(10.0)
+    assert math.cos(w.psi_cmd_rad) == pytest.approx(-1.0)  # the nose points upwind
+    assert _flown(w, wind) == pytest.approx((10.0, 0.0), abs=1e-9)
+
+
+def test_at_15_mps_the_tail_wind_rule_does_not_act():
+    """GIVEN a 15 m/s tail wind (below v_min: nose forward at v_min gives 35 m/s), WHEN the
+    law commands on the same line, THEN the nose stays forward, as before the rule."""
+    ref = ReferencePose(0.0, 0.0, 0.0, 0.0, 25.0, 0.0)
+    w = wind_commands(ref, PoseMeasurement(0.0, 0.0, 0.0), GAINS, NARROW, (15.0, 0.0))
+    assert w.speed_held and math.cos(w.psi_cmd_rad) == pytest.approx(1.0)
+    assert w.v_g_cmd_mps == pytest.approx(35.0)
+
+
+def test_a_course_no_airspeed_can_make_good_is_given_up_for_the_least_drift():
+    """GIVEN a 40 m/s wind from the north and a reference course straight into it (no
+    airspeed up to v_max = 35 m/s makes progress), WHEN commanded, THEN the course is not
+    held and the law heads straight into the wind at v_max: the ground velocity is
+    (|W| - v_max) downwind = 5 m/s south, the least drift there is."""
+    ref = ReferencePose(0.0, 100.0, 0.0, 0.0, 25.0, 0.0)  # the reference north, course north
+    wind = (-40.0, 0.0)
+    w = wind_commands(ref, PoseMeasurement(0.0, 0.0, 0.0), GAINS, NARROW, wind)
+    assert not w.course_held and not w.speed_held
+    assert w.airspeed_cmd_mps == 35.0 and math.cos(w.psi_cmd_rad) == pytest.approx(1.0)
+    assert _flown(w, wind) == pytest.approx((-5.0, 0.0), abs=1e-9)
+    # a crosswind above v_max: the same, into the wind, not across the course
+    w = wind_commands(ref, PoseMeasurement(0.0, 0.0, 0.0), GAINS, NARROW, (0.0, -40.0))
+    assert not w.course_held and math.sin(w.psi_cmd_rad) == pytest.approx(1.0)
+
+
+def test_when_the_wind_beats_v_max_every_held_course_is_flown_at_its_least_ground_speed():
+    """GIVEN a 40 m/s wind (above v_max), WHEN the law commands any of 72 courses, THEN the
+    ground speed flown along each course it can hold is the least the
+    envelope allows there: downwind that is |W| - v_max = 5 m/s, nose into the wind."""
+    wind = (0.0, 40.0)
+    for k in range(72):
+        psi_r = 2 * math.pi * k / 72
+        ref = ReferencePose(0.0, 0.0, 0.0, psi_r, 25.0, 0.0)
+        w = wind_commands(ref, PoseMeasurement(0.0, 0.0, psi_r), GAINS, NARROW, wind)
+        c, s = math.cos(w.chi_cmd_rad), math.sin(w.chi_cmd_rad)
+        w_par, w_perp = s * 40.0, c * 40.0
+        if not w.course_held:
+            assert _flown(w, wind) == pytest.approx((0.0, 5.0), abs=1e-9)
+            continue
+        s_max = math.sqrt(35.0**2 - w_perp**2)
+        least = max(w_par - s_max, 0.0)
+        assert w.v_g_cmd_mps == pytest.approx(least, abs=1e-9)
+        v_g = _flown(w, wind)
+        assert v_g[0] * c + v_g[1] * s == pytest.approx(least, abs=1e-6)  # along the course
+    ref = ReferencePose(0.0, 0.0, 0.0, math.pi / 2, 25.0, 0.0)  # course downwind (east)
+    w = wind_commands(ref, PoseMeasurement(0.0, 0.0, math.pi / 2), GAINS, NARROW, wind)
+    assert _flown(w, wind) == pytest.approx((0.0, 5.0), abs=1e-9)

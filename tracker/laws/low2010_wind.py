@@ -70,7 +70,7 @@ class WindCommand(NamedTuple):
     psi_cmd_rad: float  # the air velocity's direction, continuous (unwrapped)
     heading_rate_ff_radps: float  # psi' of the ground turn at omega_r in this wind
     course_held: bool  # False: no airspeed gives forward progress along chi_c (least drift)
-    speed_held: bool = True  # False: even v_min flies the course faster than asked
+    speed_held: bool = True  # False: a tail wind beyond v_min, faster than asked (or |W| >= v_max)
 
     @property
     def saturated(self) -> bool:
@@ -135,7 +135,7 @@ class _Speed(NamedTuple):
     held: bool  # the course can be flown with forward progress
     w_par_mps: float
     w_perp_mps: float
-    speed_held: bool = True  # False: even v_min downwind is faster than asked
+    speed_held: bool = True  # False: the tail wind beats v_min and is faster than asked
 
 
 def _clip_along(v_g_unsat: float, chi_rad: float, wind_ne: tuple[float, float], env) -> _Speed:
@@ -163,8 +163,9 @@ def _clip_along(v_g_unsat: float, chi_rad: float, wind_ne: tuple[float, float], 
     s_max = math.sqrt(d_max)
     s_min = math.sqrt(max(env.v_min_mps * env.v_min_mps - w_perp * w_perp, 0.0))
     g = min(max(v_g_unsat, w_par + s_min), w_par + s_max)  # nose along the course
-    speed_held = v_g_unsat >= w_par + s_min
-    if not speed_held and w_par - s_min > 0.0:  # nose into the wind: the least ground speed
+    # the tail wind beats v_min and the slowest nose-forward speed is still too fast
+    speed_held = not (v_g_unsat < w_par + s_min and w_par - s_min > 0.0)
+    if not speed_held:  # nose into the wind: the least ground speed
         g_back = min(max(v_g_unsat, max(w_par - s_max, 0.0)), w_par - s_min)
         if abs(g_back - v_g_unsat) < abs(g - v_g_unsat):
             g = g_back
