@@ -109,9 +109,9 @@ def _rows(s: RunSummary, out: Path) -> list[tuple[str, str]]:
 def verdict_line(s: RunSummary) -> str:
     """The tracking verdict on its own line (the exit status does not carry it)."""
     path = s.metrics.path_tracking if s.metrics else None
-    return (
-        f"tracking: {(s.tracking or 'unknown').upper()} ({s.tracking_reason})\n"
-        f"path: {(path or 'unknown').upper()} ({s.path_tracking_reason})"
+    return (  # the trajectory verdict last: the run's verdict
+        f"path: {(path or 'unknown').upper()} ({s.path_tracking_reason})\n"
+        f"tracking: {(s.tracking or 'unknown').upper()} ({s.tracking_reason})"
     )
 
 

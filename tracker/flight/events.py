@@ -87,11 +87,14 @@ def log_analysis(mcap: McapLogger, a: Analysis, t_end_s: float, what: dict[str, 
     tr = a.tracking
     if tr.verdict == LOST:
         mcap.event(tr.lost_at_s, "error", f"track lost: {tr.reason}")
-    level = {CONVERGED: "info", LOST: "error"}.get(tr.verdict, "warning")
-    mcap.event(t_end_s, level, f"tracking {tr.verdict}: {tr.reason}")
+    levels = {CONVERGED: "info", LOST: "error"}
     if a.path is not None:  # the path verdict beside it (the path error, whatever the timing)
-        level = {CONVERGED: "info", LOST: "error"}.get(a.path.verdict, "warning")
-        mcap.event(t_end_s, level, f"path {a.path.verdict}: {a.path.reason}")
+        mcap.event(
+            t_end_s,
+            levels.get(a.path.verdict, "warning"),
+            f"path {a.path.verdict}: {a.path.reason}",
+        )
+    mcap.event(t_end_s, levels.get(tr.verdict, "warning"), f"tracking {tr.verdict}: {tr.reason}")
 
 
 class HeldRecorder(Observer):
