@@ -258,7 +258,8 @@ class JSBSimPlant:
         probability-of-exceedance curve (3 light, 4 moderate, 6 severe), 0 switches it off.
         Its intensity depends on the altitude above sea level: at or below 1000 ft (304.8 m)
         sigma_w = 0.1 * wind_at_20ft and severity only switches it on; from 2000 ft (609.6 m)
-        up the severity's table alone sets it; in between the two are blended linearly.
+        up the severity's table alone sets it; in between the two are blended linearly (a
+        scenario's level gives both: ``tracker.sim.atmosphere``).
         Set it after the trim (its random draws would perturb the trim's evaluations); the
         settings are read back."""
         if not 0 <= severity <= 7:

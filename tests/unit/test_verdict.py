@@ -356,3 +356,24 @@ def test_the_constant_demand_of_the_design_command_is_one_point():
 def test_bad_feasibility_inputs_are_refused(kw):
     with pytest.raises(ValueError):
         _design([Segment(60.0, 25.0, 0.05)], **kw)
+
+
+def test_the_time_without_course_or_ground_speed_held_is_summed_from_its_stretches():
+    """``held_lines``: each stretch of more than 2 s without the course (or the ground
+    speed) held, and the total, recomputed here from the flags by counting samples."""
+    from tracker.flight.events import HeldRecorder, held_lines
+    from tracker.messages import TrackerSample
+
+    t = times(60.0)
+    course = ~(((t >= 10.0) & (t < 13.0)) | ((t >= 30.0) & (t < 31.0)) | (t >= 50.0))
+    flags = iter(zip(course, np.ones(t.size, bool), strict=True))
+    rec = HeldRecorder(lambda ref, nav: next(flags))
+    for ti in t:
+        rec.on_control(TrackerSample(ti, *([0.0] * (len(TrackerSample._fields) - 1))), None)
+    lines = held_lines(rec)
+    starts = [ts for ts, line in lines if "from t =" in line]
+    assert starts == [10.0, 50.0]  # the 1 s stretch at 30 s is too short to report
+    total = np.sum(~course[:-1]) / FC_HZ  # each sample holds until the next
+    assert lines[-1][1].endswith(f"{total:.1f} s of the 60.0 s") and total == pytest.approx(14.0)
+    assert "still at the end of the run" in lines[1][1]
+    assert not any("ground speed" in line for _, line in lines)
