@@ -8,7 +8,6 @@ import pytest
 
 from tracker.laws.mission_feasibility import (
     arrival_speed_problem,
-    gust_sigma_mps,
     mission_arcs,
     mission_violations,
 )
@@ -53,9 +52,8 @@ def test_the_bank_check_trips_where_v_r_plus_wind_plus_two_sigma_needs_70_percen
     assert len(mission_violations(racetrack(0.99 * r), LIMIT, None, 0.0, 0.0)) == 2
     windy = mission_violations(racetrack(1.01 * r), LIMIT, None, 2.0, 0.0)
     assert len(windy) == 2 and "25 + 2 + 0 = 27 m/s" in windy[0]
-    gusty = mission_violations(racetrack(1.01 * r), LIMIT, None, 0.0, gust_sigma_mps(3, 7.7))
+    gusty = mission_violations(racetrack(1.01 * r), LIMIT, None, 0.0, 0.77)
     assert len(gusty) == 2 and "2 sigma_gust = 25 + 0 + 1.54" in gusty[0]
-    assert gust_sigma_mps(0, 7.7) == 0.0
     # wide enough for the wind's ground speed again: passes
     assert mission_violations(racetrack(radius_at_bank(27.0) * 1.01), LIMIT, None, 2.0, 0.0) == []
 

@@ -11,7 +11,8 @@ construction, not by a second code path kept in step with the first.
 from __future__ import annotations
 
 import json
-from collections.abc import Mapping
+import warnings
+from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -59,8 +60,10 @@ class Summary:
     scenario: str
     status: str  # completed | diverged | interrupted | error
     reason: str
-    tracking: str | None  # converged | not_converged | lost (None: no control sample)
+    tracking: str | None  # converged | late | not_converged | lost (None: no control sample)
     tracking_reason: str
+    path_tracking: str | None  # the path verdict: the cross-track error, whatever the timing
+    path_tracking_reason: str
     saturations: tuple[Saturation, ...]
     seed: int
     sim_time_s: float
@@ -182,6 +185,15 @@ class Flight:
         return list(self._log.skipped) if self._log else []
 
 
+class DesignWarning(UserWarning):
+    """A design rule the scenario violates, or a margin under two gust sigmas, said before
+    the flight (``tracker.fly``)."""
+
+
+def _warn(line: str) -> None:
+    warnings.warn(line, DesignWarning, stacklevel=4)
+
+
 def fly(
     scn: ScenarioSource,
     *,
@@ -191,11 +203,14 @@ def fly(
     force: bool = False,
     figure: bool = True,
     overrides: Overrides | None = None,
+    on_warning: Callable[[str], None] | None = None,
 ) -> Flight:
     """Fly ``scn`` (a ``Scenario``, a file or a mapping; ``overrides`` and ``seed`` applied
     first). Without ``out`` nothing is written: the log is held in memory. With ``out`` the
     same three files as ``uavtrack-sim run`` (run.mcap, summary.json, fig5.png; ``force``
-    replaces a previous run's files there). ``progress``: a bar on stderr.
+    replaces a previous run's files there). ``progress``: a bar on stderr. The design's
+    warnings (a violated rule, a margin under two gust sigmas) are said BEFORE the flight:
+    ``on_warning(line)`` for each, or a Python ``DesignWarning`` when it is None.
 
     Raises ``ScenarioError``/``UserError`` for bad input (nothing flown), ``FlightError``
     (its ``flight`` holds what was recorded) when the flight diverged, crashed, was
@@ -216,6 +231,7 @@ def fly(
             figure=figure,
             force=force,
             memory_log=where is None,
+            on_warning=on_warning or _warn,
         )
     except ScenarioError:
         raise

@@ -77,6 +77,7 @@ def _design_text(args: argparse.Namespace) -> str:
         envelope_mps=tuple(args.envelope_mps) if args.envelope_mps else None,
         bank_limit_rad=None if args.bank_limit_deg is None else math.radians(args.bank_limit_deg),
         wind_mps=args.wind_mps,
+        gust_sigma_mps=args.gust_sigma_mps,
     )
     return json.dumps(d.as_dict(), indent=2) if args.json else design_table(d)
 
@@ -160,6 +161,13 @@ def _add_design_rules(p: argparse.ArgumentParser) -> None:
         type=scenario_key("wind.north_mps", non_negative=True),
         default=0.0,
         help="steady wind speed |W|, m/s (default: 0)",
+    )
+    p.add_argument(
+        "--gust-sigma-mps",
+        type=scenario_key("wind.north_mps", non_negative=True),  # a wind speed's range
+        default=0.0,
+        help="the turbulence's horizontal sigma, m/s: a margin under 2 sigma is marginal "
+        "(default: 0)",
     )
 
 

@@ -22,7 +22,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
     scn = api.load_scenario(args.scenario, overrides)
     out = Path(args.out) if args.out else Path("runs") / Path(args.scenario).stem
     try:
-        flight = api.fly(scn, out=out, progress=not args.quiet, force=args.force)
+        flight = api.fly(
+            scn,
+            out=out,
+            progress=not args.quiet,
+            force=args.force,
+            on_warning=lambda line: say(f"uavtrack-sim: warning: {line}", sys.stderr),
+        )
         status = ExitStatus.OK
     except FlightError as exc:  # it flew, and did not end as asked: its table still prints
         flight, status = exc.flight, exc.exit_status
@@ -55,7 +61,7 @@ def _rows(s: Summary, out: Path) -> list[tuple[str, str]]:
     nan = float("nan")
     get = (lambda name: getattr(m, name)) if m else (lambda name: nan)
     conv = m.time_to_converge_s if m else None
-    r_c = s.resolved_scenario["metrics"]["converge_radius_m"]
+    r_c = m.converge_radius_m if m else float("nan")
     d, g = s.design, s.gains
     rows = [
         ("status", s.status + (f" ({s.reason})" if s.reason else "")),
@@ -90,6 +96,7 @@ def _rows(s: Summary, out: Path) -> list[tuple[str, str]]:
         ("output", f"{out}/run.mcap, summary.json, fig5.png"),
     ]
     rows += [("design warning", v) for v in d["violations"]]
+    rows += [("design warning", v) for v in d.get("marginal", ())]
     for sat in s.saturations:
         end = "end of run" if sat.ongoing else f"{sat.end_s:.1f} s"
         rows.append((f"{sat.what} saturated", f"from {sat.start_s:.1f} s to {end}"))
@@ -98,7 +105,11 @@ def _rows(s: Summary, out: Path) -> list[tuple[str, str]]:
 
 def verdict_line(s: Summary) -> str:
     """The tracking verdict on its own line (the exit status does not carry it)."""
-    return f"tracking: {(s.tracking or 'unknown').upper()} ({s.tracking_reason})"
+    path = s.metrics.path_tracking if s.metrics else None
+    return (  # the trajectory verdict last: the run's verdict
+        f"path: {(path or 'unknown').upper()} ({s.path_tracking_reason})\n"
+        f"tracking: {(s.tracking or 'unknown').upper()} ({s.tracking_reason})"
+    )
 
 
 def _bank_frac(frac: float) -> str:

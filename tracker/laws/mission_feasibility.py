@@ -16,16 +16,9 @@ from __future__ import annotations
 
 import math
 
+from tracker.laws.feasibility import BANK_FRACTION_MAX
 from tracker.reference.mission import Mission
 from tracker.units import G_MPS2
-
-BANK_FRACTION_MAX = 0.7
-LOW_ALTITUDE_SIGMA_PER_W20 = 0.1  # MIL-F-8785C below 1000 ft: sigma_w = 0.1 W_20 (= sigma_u there)
-
-
-def gust_sigma_mps(severity: int, wind_at_20ft_mps: float) -> float:
-    """The turbulence's horizontal sigma at low altitude (0 without turbulence)."""
-    return LOW_ALTITUDE_SIGMA_PER_W20 * wind_at_20ft_mps if severity > 0 else 0.0
 
 
 def mission_arcs(m: Mission) -> list[tuple[float, float, float, float]]:

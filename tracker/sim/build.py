@@ -16,7 +16,6 @@ from tracker.laws.error import pose_from_error
 from tracker.laws.feasibility import reference_demand
 from tracker.laws.mission_feasibility import (
     arrival_speed_problem,
-    gust_sigma_mps,
     mission_violations,
 )
 from tracker.messages import AircraftState, PoseMeasurement, TrackingError
@@ -152,23 +151,24 @@ def _design(scn: Scenario, plant: Plant, env: Envelope, notes: tuple[str, ...]) 
         demand=demand,
         envelope_mps=(env.v_min_mps, env.v_max_mps),
         bank_limit_rad=plant.bank_limit_rad,
-        wind_mps=math.hypot(scn.wind.north_mps, scn.wind.east_mps),
+        wind_mps=math.hypot(*scn.wind.horizontal_at_mps(scn.altitude_m)),  # shear: at height
         ends=plant.bandwidth_ends,
         notes=notes,
+        gust_sigma_mps=scn.turbulence.sigmas_mps(scn.altitude_m)[0],  # horizontal
     )
 
 
 def _check_mission(scn: Scenario, plant: Plant, env: Envelope) -> tuple[str, ...]:
     """A path's arcs against the bank and the turn radius (returned, reported among the
     violations); an arrival time whose V_r the envelope cannot fly (refused: ScenarioError)."""
-    wind = math.hypot(scn.wind.north_mps, scn.wind.east_mps)
+    wind = math.hypot(*scn.wind.horizontal_at_mps(scn.altitude_m))  # shear: at height
     m, speed = scn.mission(), scn.trajectory.speed
     if speed is not None and speed.arrive_at_s is not None:
         v_r = float(m.timing.v_at_s(0.0))
         why = arrival_speed_problem(v_r, speed.arrive_at_s, (env.v_min_mps, env.v_max_mps), wind)
         if why is not None:
             raise ScenarioError(why)
-    gust = gust_sigma_mps(scn.turbulence.severity, scn.turbulence.wind_at_20ft_mps)
+    gust = scn.turbulence.sigmas_mps(scn.altitude_m)[0]  # horizontal
     envelope = (env.v_min_mps, env.v_max_mps)
     return tuple(mission_violations(m, plant.bank_limit_rad, envelope, wind, gust))
 

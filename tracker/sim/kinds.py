@@ -25,6 +25,8 @@ from tracker.plugins import Registry
 # key that cannot act on the scenario's aircraft: refused, not silently ignored).
 KIND_KEYS = {
     "turbulence.severity": "a turbulence model (JSBSim's Dryden)",
+    "turbulence.gust": "a discrete-gust model (JSBSim's 1 - cos gust)",
+    "wind.shear": "a wind that varies with height (JSBSim)",
     "wind.down_mps": "a vertical degree of freedom (the kinematic aircraft holds its altitude)",
     "profile": "an autopilot profile (JSBSim aircraft only)",
     "autopilot": "a choice of autopilot (JSBSim aircraft only)",

@@ -13,6 +13,7 @@ from tracker.reference.mission import Mission
 from tracker.sim.loop import Observer
 from tracker.sim.path_error import MarkPass, arrival_error_s, mark_passes, path_errors
 from tracker.sim.verdict import (
+    PATH,
     SATURATION_HOLD_S,
     Episode,
     Tracking,
@@ -135,6 +136,8 @@ class Metrics:
     # the time the aircraft passed the path's end minus the schedule's (NaN: no end, or not
     # reached); each leg and waypoint in Analysis.marks
     arrival_err_s: float = math.nan
+    # the path verdict: the same rules on the path error (tracker.sim.verdict)
+    path_tracking: str | None = None
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -148,6 +151,7 @@ class Analysis:
     tracking: Tracking
     saturations: list[Saturation]
     marks: list[MarkPass] = field(default_factory=list)  # legs entered, waypoints passed
+    path: Tracking | None = None  # the path verdict
 
 
 def _wrap(a: np.ndarray) -> np.ndarray:
@@ -226,6 +230,7 @@ def analyse(
     path, along, marks = path_columns(cols, mission)
     w = t >= t_settle_s
     tr = tracking_verdict(t, pos, t_settle_s, converge_radius_m, lost_radius_m)
+    pt = tracking_verdict(t, path, t_settle_s, converge_radius_m, lost_radius_m, PATH)
     vc_sat = cols["v_cmd_mps"] != cols["v_cmd_unsat_mps"]
     sats, bank_frac = _saturations(t, vc_sat, bank, bank_limit_rad, t_settle_s, hold_s)
     bank_rate, throttle_std = control_activity(bank, t_settle_s)
@@ -256,5 +261,6 @@ def analyse(
         ),
         rms_nav_psi_err_rad=_rms(_wrap(cols["psi_meas_rad"] - cols["psi_rad"])[w]),
         arrival_err_s=arrival_error_s(mission, marks) if mission is not None else math.nan,
+        path_tracking=pt.verdict,
     )
-    return Analysis(m, tr, sats, marks)
+    return Analysis(m, tr, sats, marks, pt)

@@ -122,8 +122,6 @@ class Scenario(Frozen):
         integer_ratio(self.sim_hz, self.log.pose_hz, "sim_hz / log.pose_hz")
         if self.log.state_hz is not None:
             integer_ratio(self.sim_hz, self.log.state_hz, "sim_hz / log.state_hz")
-        if self.turbulence.severity and not self.turbulence.wind_at_20ft_mps:
-            raise ValueError("turbulence.wind_at_20ft_mps must be > 0 when severity > 0")
         if not self.duration_s > self.t_settle_s:
             raise ValueError(
                 f"duration_s ({self.duration_s:g} s) must be longer than t_settle_s "
@@ -131,6 +129,11 @@ class Scenario(Frozen):
             )
         self._only_where_it_acts()
         self.mission()  # a fillet that does not fit, a circuit that does not close
+        r_c, r_l = self.verdict_radii_m
+        if not r_c < r_l:
+            raise ValueError(
+                f"metrics: converge_radius_m ({r_c:g} m) must be below lost_radius_m ({r_l:g} m)"
+            )
         return self
 
     def _sizes(self) -> None:
@@ -190,6 +193,13 @@ class Scenario(Frozen):
     def autopilot_profile(self):
         """The profile the aircraft's autopilot flies (None: its kind flies none)."""
         return self._profile
+
+    @property
+    def verdict_radii_m(self) -> tuple[float, float]:
+        """(R_c, R_l) of the verdicts (``MetricsSpec.radii_m``): the GPS's noise is the
+        larger of its two sigmas."""
+        gps = self.navigation.gps
+        return self.metrics.radii_m(max(gps.sigma_x_m, gps.sigma_y_m))
 
     @property
     def rates(self) -> Rates:
