@@ -9,7 +9,8 @@ any network that is not yours alone.
 The scheduler is reached before the batch creates anything: an address that is not one, or a
 scheduler that does not answer, is one line and exit 2 with nothing written. Whatever goes
 wrong with a run on the cluster (a worker lost, the scheduler lost) is an infrastructure
-failure of that run, which a resume flies again.
+failure of that run, which a resume flies again. Ctrl-C, SIGTERM and SIGHUP stop the batch
+(its client closed, the cluster drops its runs); the same command resumes it.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from tracker.errors import UserError
+from tracker.flight.signals import interrupting
 
 TLS_FLAGS = ("--tls-ca-file", "--tls-cert", "--tls-key")
 CONNECT_TIMEOUT = "10s"
@@ -79,15 +81,18 @@ def run_dask(client, todo: list, fn: Callable, record: Callable, died: Callable)
     from distributed import as_completed
 
     futures = {client.submit(fn, j, pure=False, key=f"run-{j.index}"): j for j in todo}
-    for f in as_completed(futures):
-        job = futures[f]
-        try:
-            row = f.result()
-        except Exception as exc:  # noqa: BLE001  (a lost worker, a killed task, the scheduler)
-            text = str(exc).splitlines()[0] if str(exc) else ""
-            died(job, f"dask: {type(exc).__name__}: {text}")
-        else:
-            record(row)
+    # SIGTERM, SIGHUP: as Ctrl-C; the runs not collected have no row (the client's close
+    # releases their futures, and the scheduler drops tasks nobody wants)
+    with interrupting():
+        for f in as_completed(futures):
+            job = futures[f]
+            try:
+                row = f.result()
+            except Exception as exc:  # noqa: BLE001  (a lost worker, a killed task, the scheduler)
+                text = str(exc).splitlines()[0] if str(exc) else ""
+                died(job, f"dask: {type(exc).__name__}: {text}")
+            else:
+                record(row)
 
 
 @contextmanager

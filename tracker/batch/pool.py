@@ -7,8 +7,10 @@ and the other workers fly on untouched.
 
 A worker never outlives the batch: on Linux the kernel sends it SIGKILL when its parent dies
 (``prctl(PR_SET_PDEATHSIG)``), and a thread watching the parent's pid is the fallback
-elsewhere. Workers ignore Ctrl-C; the batch stops them and the runs they were flying have no
-row, so the resume flies them.
+elsewhere. Workers ignore Ctrl-C, SIGTERM and SIGHUP (a terminal or a cluster sends them to
+the whole process group): the batch takes them as one Ctrl-C (``tracker.flight.signals``),
+stops its workers (SIGKILL to the busy ones, whose MCAP writers still finalise what they were
+given) and the runs they were flying have no row, so the resume flies them.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ from collections.abc import Callable
 from multiprocessing.connection import wait
 
 from tracker.errors import UserError
+from tracker.flight.signals import ignore_in_worker, interrupting
 
 PR_SET_PDEATHSIG = 1
 PARENT_POLL_S = 0.5
@@ -51,7 +54,7 @@ def die_with_parent(parent_pid: int) -> None:
 def _worker(conn, parent_pid: int, fn: Callable) -> None:
     """A worker's life: jobs in, rows out, until the pipe closes or a None arrives."""
     die_with_parent(parent_pid)
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the batch's to handle
+    ignore_in_worker()  # Ctrl-C, SIGTERM, SIGHUP are the batch's to handle
     while True:
         try:
             job = conn.recv()
@@ -94,15 +97,16 @@ class Pool:
     def run(self, jobs: list, record: Callable, died: Callable) -> None:
         pending = deque(jobs)
         try:
-            while pending or any(w.job is not None for w in self.workers):
-                self._dispatch(pending)
-                busy = [w for w in self.workers if w.job is not None]
-                if not busy:  # every worker died before it could take a job
-                    raise UserError("the batch's worker processes die as they start")
-                ready = set(wait([w.conn for w in busy] + [w.proc.sentinel for w in busy]))
-                for w in busy:
-                    if w.conn in ready or w.proc.sentinel in ready:
-                        self._collect(w, record, died)
+            with interrupting():  # SIGTERM, SIGHUP: as Ctrl-C (KeyboardInterrupt) here
+                while pending or any(w.job is not None for w in self.workers):
+                    self._dispatch(pending)
+                    busy = [w for w in self.workers if w.job is not None]
+                    if not busy:  # every worker died before it could take a job
+                        raise UserError("the batch's worker processes die as they start")
+                    ready = set(wait([w.conn for w in busy] + [w.proc.sentinel for w in busy]))
+                    for w in busy:
+                        if w.conn in ready or w.proc.sentinel in ready:
+                            self._collect(w, record, died)
         finally:
             self.close()
 
@@ -138,13 +142,13 @@ class Pool:
         self.workers[self.workers.index(w)] = _Worker(self.ctx, self.fn)
 
     def close(self) -> None:
-        """Stop every worker: a None to the idle ones, SIGTERM then SIGKILL to the rest."""
+        """Stop every worker: a None to the idle ones, SIGKILL to the rest."""
         for w in self.workers:
             try:
                 if w.job is None:
                     w.conn.send(None)
-                else:
-                    w.proc.terminate()
+                else:  # it ignores SIGTERM (the batch's to handle): its run has no row
+                    w.proc.kill()
             except OSError:
                 pass
         deadline = time.monotonic() + 5

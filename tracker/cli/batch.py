@@ -40,9 +40,11 @@ def _cmd_batch(args: argparse.Namespace) -> int:
             overrides=overrides,
             progress=not args.quiet,
         )
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:  # Ctrl-C, SIGTERM or SIGHUP: 128 + the signal
+        from tracker.flight.signals import exit_code
+
         print(f"interrupted: the same command resumes the batch in {out}")
-        return 130
+        return exit_code(exc)
     except StorageError as exc:
         print(f"uavtrack-sim: error: {exc}", file=sys.stderr)
         return 1

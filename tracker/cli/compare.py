@@ -39,9 +39,11 @@ def _cmd_compare(args: argparse.Namespace) -> int:
             overrides=overrides,
             progress=not (args.quiet or args.json),
         )
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:  # Ctrl-C, SIGTERM or SIGHUP: 128 + the signal
+        from tracker.flight.signals import exit_code
+
         print(f"interrupted: the same command resumes the comparison in {out}")
-        return 130
+        return exit_code(exc)
     except StorageError as exc:
         print(f"uavtrack-sim: error: {exc}", file=sys.stderr)
         return 1

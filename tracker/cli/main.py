@@ -35,6 +35,7 @@ from tracker.cli.stdout import StdoutError, guarded_stdout
 from tracker.cli.tune import add_tune
 from tracker.config import one_line
 from tracker.errors import UserError
+from tracker.flight.signals import exit_code
 
 EXIT_FAILED = 1  # a fault that is not bad input: stdout could not take the output
 EXIT_USAGE = 2
@@ -212,9 +213,9 @@ def _call(args: argparse.Namespace) -> int:
         except UserError as exc:  # one line, whatever it echoes (a key, a file name), and not
             print(f"uavtrack-sim: error: {one_line(str(exc))}", file=sys.stderr)
             return EXIT_USAGE  # the warnings of the work it abandoned
-        except KeyboardInterrupt:  # outside a flight (which finalises its own log): trim...
+        except KeyboardInterrupt as exc:  # outside a flight (which finalises its own log)...
             print("uavtrack-sim: interrupted", file=sys.stderr)
-            rc = EXIT_INTERRUPTED
+            rc = exit_code(exc)  # 128 + the signal: Ctrl-C 130, SIGTERM 143, SIGHUP 129
     for w in held:  # said after a command that did not end in bad input
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno, registry={})
     return rc

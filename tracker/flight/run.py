@@ -2,13 +2,18 @@
 
 Whatever ends the flight (completion, divergence, Ctrl-C, a crash) the MCAP is finalised up to
 that moment and summary.json says how it ended. Exit status: 0 completed, 1 diverged or
-crashed, 130 interrupted. A completed flight that lost the track still exits 0: the flight
-itself went as asked, and its ``tracking`` verdict (summary.json, the CLI, /events) says how
-well the law did; a batch or a script decides what a lost track means to it.
+crashed, 128 + N interrupted by signal N (Ctrl-C 130, SIGHUP 129, SIGTERM 143). A completed
+flight that lost the track still exits 0: the flight itself went as asked, and its ``tracking``
+verdict (summary.json, the CLI, /events) says how well the law did; a batch or a script
+decides what a lost track means to it.
 
 After the flight its samples are judged (``tracker.sim.metrics.analyse``: the tracking verdict and
 the saturations held > 2 s) and the findings are written to /events at the sim time they
 happened (so some come after later messages in the file; readers order by log time).
+
+Over 300 lines: every way a flight ends (completed, diverged, interrupted by a signal, crashed,
+its writer or its folder lost) is handled here, in one place, so that each leaves the same
+finalised log and summary.
 """
 
 from __future__ import annotations
@@ -22,8 +27,10 @@ from pathlib import Path
 
 import numpy as np
 
+from tracker.flight import signals
 from tracker.flight.events import log_analysis, log_setup, saturation_names
 from tracker.flight.outdir import check_out_dir, prepare_out_dir
+from tracker.flight.signals import Trap, interrupting
 from tracker.flight.summary import RunSummary
 from tracker.log.writer import LogWriterError, McapLogger
 from tracker.messages import TrackerSample
@@ -154,9 +161,11 @@ def _fly(b: Built, scn: Scenario, f: _Flight, bar: Progress) -> None:
         f.log_lost(exc, f.rec.last.t_s if f.rec.last else 0.0)
     except Diverged as exc:
         f.fail("diverged", EXIT_FAILED, str(exc), exc.t_s)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:  # Ctrl-C, SIGTERM or SIGHUP: exit 128 + the signal
         last = f.rec.last.t_s if f.rec.last else None
-        f.fail("interrupted", EXIT_INTERRUPTED, "interrupted (Ctrl-C)", last)
+        f.fail(
+            "interrupted", signals.exit_code(exc), f"interrupted ({signals.describe(exc)})", last
+        )
     except Exception as exc:  # a crash still leaves a finalised log and a summary
         log.exception("run crashed")
         last = f.rec.last.t_s if f.rec.last else 0.0
@@ -260,34 +269,47 @@ def run_scenario(
     """Fly ``scn``; with ``out`` write run.mcap, summary.json and fig5.png there.
 
     Everything that can be wrong with the input (the scenario, the output directory, an
-    untrimmable start) is found before anything is written."""
+    untrimmable start) is found before anything is written. SIGTERM and SIGHUP end it as
+    Ctrl-C does (``tracker.flight.signals``); ``out`` is locked against another run while its
+    files are written (``tracker.flight.outdir``)."""
+    with interrupting() as trap:
+        return _run(scn, out, trap, progress, figure, force, keep_samples)
+
+
+def _run(scn, out, trap: Trap, progress, figure, force, keep_samples) -> RunResult:
     wall0 = time.perf_counter()
     if out is not None:
         check_out_dir(out, force)
     b = build(scn)
     state_every, pose_every = _log_every(scn, b)
-    if out is not None:
-        prepare_out_dir(out, force)
-    rates, block = scn.rates, b.aircraft.ticks_per_step
-    f = _Flight(Recorder(round(scn.duration_s * rates.fc_hz) + 2), None, None)
-    if b.bank_limit_rad is not None:
-        f.bank = BankRecorder(rates.sim_hz, round(scn.duration_s * rates.sim_hz / block) + 2)
-    if out is not None:
-        f.mcap = McapLogger(out / "run.mcap", rates.sim_hz, state_every, pose_every, scn.altitude_m)
-        log_setup(f.mcap, scn, b)
-    setup_s = time.perf_counter() - wall0
-    fig = Fig5Process() if out is not None and figure else None  # warms up while we fly
-    bar = Progress(scn.duration_s, progress)
+    lock = prepare_out_dir(out, force) if out is not None else None
     try:
-        _fly(b, scn, f, bar)
+        rates, block = scn.rates, b.aircraft.ticks_per_step
+        f = _Flight(Recorder(round(scn.duration_s * rates.fc_hz) + 2), None, None)
+        if b.bank_limit_rad is not None:
+            f.bank = BankRecorder(rates.sim_hz, round(scn.duration_s * rates.sim_hz / block) + 2)
+        if out is not None:
+            f.mcap = McapLogger(
+                out / "run.mcap", rates.sim_hz, state_every, pose_every, scn.altitude_m
+            )
+            log_setup(f.mcap, scn, b)
+        setup_s = time.perf_counter() - wall0
+        fig = Fig5Process() if out is not None and figure else None  # warms up while we fly
+        bar = Progress(scn.duration_s, progress)
+        try:
+            _fly(b, scn, f, bar)
+        finally:
+            trap.disarm()  # the flight is over: a signal now waits for the files
+            bar.close()
+            cols = f.rec.arrays()
+            a = _judge(b, scn, f, cols)
+        summary = _summary(scn, b, f, a, cols, wall0, setup_s)
+        if out is not None:
+            _write_outputs(summary, f, out, fig, lambda: _draw(fig, scn, b, cols, out))
+            if f.unwritten and f.exit_code == EXIT_OK:  # e.g. a full disk: the record is missing
+                f.exit_code = EXIT_FAILED
     finally:
-        bar.close()
-        cols = f.rec.arrays()
-        a = _judge(b, scn, f, cols)
-    summary = _summary(scn, b, f, a, cols, wall0, setup_s)
-    if out is not None:
-        _write_outputs(summary, f, out, fig, lambda: _draw(fig, scn, b, cols, out))
-        if f.unwritten and f.exit_code == EXIT_OK:  # e.g. a full disk: the record is missing
-            f.exit_code = EXIT_FAILED
+        if lock is not None:
+            lock.release()
     kept = cols if keep_samples else None
     return RunResult(f.status, f.exit_code, summary, out, kept, f.unwritten, f.fault)

@@ -63,22 +63,24 @@ LEVELS = {"debug": Log.DEBUG, "info": Log.INFO, "warning": Log.WARNING, "error":
 
 @contextmanager
 def _sigint_deferred():
-    """Hold a SIGINT that arrives inside the block and raise KeyboardInterrupt after it. Only
-    the main thread receives signals; elsewhere this does nothing."""
-    if (
-        threading.current_thread() is not threading.main_thread()
-        or signal.getsignal(signal.SIGINT) is None  # set outside Python: cannot be restored
-    ):
+    """Hold a SIGINT (and a SIGTERM or SIGHUP that Python handles: ``tracker.flight.signals``)
+    that arrives inside the block and deliver it to its handler after it. Only the main thread
+    receives signals; elsewhere this does nothing."""
+    if threading.current_thread() is not threading.main_thread():
         yield
         return
+    held = [
+        s for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP) if callable(signal.getsignal(s))
+    ]
     caught: list[int] = []
-    previous = signal.signal(signal.SIGINT, lambda signum, frame: caught.append(signum))
+    previous = {s: signal.signal(s, lambda signum, frame: caught.append(signum)) for s in held}
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, previous)
-    if caught:
-        raise KeyboardInterrupt
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+    for signum in caught[:1]:  # the first: it raises (KeyboardInterrupt, Terminated)
+        signal.raise_signal(signum)
 
 
 class LogWriterError(RuntimeError):
