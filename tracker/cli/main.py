@@ -29,6 +29,7 @@ from tracker.cli.args import (
 from tracker.cli.batch import add_batch
 from tracker.cli.compare import add_compare
 from tracker.cli.identify import add_identify
+from tracker.cli.recover import add_recover
 from tracker.cli.replay import add_replay
 from tracker.cli.run import add_run
 from tracker.cli.stdout import StdoutError, guarded_stdout
@@ -155,6 +156,7 @@ ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
     add_identify,
     add_tune,
     add_replay,
+    add_recover,
     add_batch,
     add_compare,
     _add_bench,

@@ -146,7 +146,10 @@ class _Flight:
         died = self.mcap is not None and self.mcap.dead is not None
         self.fault = "log writer" if died else "output folder"
         if died:
-            self.unwritten.append(f"run.mcap after t = {t_s:.2f} s (cut there, not finalised)")
+            self.unwritten.append(
+                f"run.mcap after t = {t_s:.2f} s (cut there, not finalised: `uavtrack-sim "
+                f"recover {self.mcap.path} -o FIXED.mcap` keeps what it holds)"
+            )
         if self.status == "completed":  # an interruption or a divergence keeps its status
             self.fail("error", EXIT_FAILED, f"{exc} (t = {t_s:.2f} s)", t_s)
 
