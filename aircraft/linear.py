@@ -43,6 +43,7 @@ STEPS = {
 }
 LINEAR_SETTLE_MIN_S = 1.5  # each perturbation settles at least this long, integrators frozen
 LONGITUDINAL = (0, 1, 2, 3)
+DEFAULT_SCALE_MPS = 25.0  # a model without its airspeed: velocities scaled as at 25 m/s
 LATERAL = (4, 5, 6, 7)
 
 
@@ -52,6 +53,7 @@ class LinearModel:
     B: np.ndarray
     states: tuple[str, ...] = STATES
     inputs: tuple[str, ...] = INPUTS
+    airspeed_mps: float | None = None  # the trim's: scales u and w to u/V and alpha
 
 
 @dataclass(frozen=True)
@@ -61,6 +63,9 @@ class Mode:
     wn_radps: float
     zeta: float
     time_constant_s: float | None  # real modes: -1/lambda
+    # longitudinal modes: the share of speed and pitch attitude (u/V, theta) in the
+    # eigenvector against angle of attack and pitch rate (w/V, q): phugoid > 0.5 > short period
+    speed_pitch_share: float | None = None
 
     @property
     def stable(self) -> bool:
@@ -130,45 +135,61 @@ def linearize(
     euler = (trim.phi_rad, trim.theta_rad, trim.psi_rad)
     plant.initialise_body(0.0, 0.0, trim.altitude_m, tuple(x0[[0, 4, 1]]), euler, (0, 0, 0))
     plant.command(*u0)
-    return LinearModel(A=a, B=b)
+    return LinearModel(A=a, B=b, airspeed_mps=v_mps)
 
 
 def classify_modes(model: LinearModel) -> list[Mode]:
     """Name the eigenvalues: short period, phugoid, roll subsidence, Dutch roll, spiral.
 
     Each eigenvalue is assigned to the longitudinal or lateral block by where its eigenvector
-    lives (the blocks barely couple in straight flight); within a block, complex pairs are
-    ordered by frequency and real roots by speed.
+    lives (the blocks barely couple in straight flight). A longitudinal mode is named by what
+    moves in it, not by its frequency: the phugoid trades speed and pitch attitude (u/V and
+    theta) at a nearly constant angle of attack, the short period is angle of attack and pitch
+    rate (w/V and q) at a nearly constant speed (Etkin; Beard & McLain 5.5). An overdamped
+    short period (two real roots, as on a light aircraft at high speed) is still the short
+    period, and the phugoid beside it still the phugoid, whichever is faster. Lateral: the
+    complex pair is the Dutch roll, the fastest real root the roll subsidence, the rest spiral.
     """
     lam, vec = np.linalg.eig(model.A)
-    scale = np.array([1 / 25, 1 / 25, 1, 1, 1 / 25, 1, 1, 1])  # make velocities comparable
-    out: list[Mode] = []
+    v_mps = model.airspeed_mps or DEFAULT_SCALE_MPS
+    scale = np.array([1 / v_mps, 1 / v_mps, 1, 1, 1 / v_mps, 1, 1, 1])  # u/V, alpha, q (1 s)
     lon, lat = [], []
     for i, ev in enumerate(lam):
         if ev.imag < -1e-9:
             continue  # keep one of each pair
         mag = np.abs(vec[:, i]) * scale
-        (lon if mag[list(LONGITUDINAL)].sum() > mag[list(LATERAL)].sum() else lat).append(ev)
-
-    def mode(name: str, ev: complex) -> Mode:
-        wn = abs(ev)
-        real = abs(ev.imag) < 1e-9
-        return Mode(
-            name,
-            complex(ev),
-            wn,
-            -ev.real / wn if wn else 0.0,
-            -1 / ev.real if real and ev.real else None,
-        )
-
-    lon_c = sorted((e for e in lon if abs(e.imag) > 1e-9), key=abs, reverse=True)
-    names = ["short period", "phugoid"]
-    out += [mode(names[i] if i < 2 else f"longitudinal {i}", e) for i, e in enumerate(lon_c)]
-    out += [mode("longitudinal (real)", e) for e in lon if abs(e.imag) <= 1e-9]
+        if mag[list(LONGITUDINAL)].sum() > mag[list(LATERAL)].sum():
+            u, alpha, q, theta = mag[list(LONGITUDINAL)]
+            lon.append((ev, (u + theta) / (u + theta + alpha + q)))
+        else:
+            lat.append(ev)
+    out = [_lon_mode(ev, share) for ev, share in lon]
+    out.sort(key=lambda m: (m.name.startswith("phugoid"), -m.wn_radps))  # short period first
     lat_c = [e for e in lat if abs(e.imag) > 1e-9]
     lat_r = sorted((e for e in lat if abs(e.imag) <= 1e-9), key=lambda e: e.real)
-    out += [mode("Dutch roll", e) for e in lat_c]
+    out += [_mode("Dutch roll", e) for e in lat_c]
     if lat_r:
-        out.append(mode("roll subsidence", lat_r[0]))
-        out += [mode("spiral", e) for e in lat_r[1:]]
+        out.append(_mode("roll subsidence", lat_r[0]))
+        out += [_mode("spiral", e) for e in lat_r[1:]]
     return out
+
+
+def _lon_mode(ev: complex, share: float) -> Mode:
+    """A longitudinal mode named by its speed/pitch-attitude share of the eigenvector."""
+    name = "phugoid" if share > 0.5 else "short period"
+    if abs(ev.imag) <= 1e-9:
+        name += " (real)"  # an overdamped pair: two real roots
+    return _mode(name, ev, share)
+
+
+def _mode(name: str, ev: complex, share: float | None = None) -> Mode:
+    wn = abs(ev)
+    real = abs(ev.imag) < 1e-9
+    return Mode(
+        name,
+        complex(ev),
+        wn,
+        -ev.real / wn if wn else 0.0,
+        -1 / ev.real if real and ev.real else None,
+        share,
+    )

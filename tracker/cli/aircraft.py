@@ -129,17 +129,18 @@ def _cmd_modes(args: argparse.Namespace) -> int:
                 "zeta": m.zeta,
                 "time_constant_s": m.time_constant_s,
                 "stable": m.stable,
+                "speed_pitch_share": m.speed_pitch_share,
             }
             for m in modes
         ]
         print(json.dumps(rows, indent=2))
         return 0
     print(f"Modes of {args.aircraft} at {args.airspeed_mps:g} m/s, {args.altitude_m:g} m")
-    print(f"{'mode':<18} {'eigenvalue':>22} {'wn rad/s':>9} {'zeta':>7} {'T s':>8}  stable")
+    print(f"{'mode':<20} {'eigenvalue':>22} {'wn rad/s':>9} {'zeta':>7} {'T s':>8}  stable")
     for m in modes:
         ev = f"{m.eigenvalue.real:+.4f} {m.eigenvalue.imag:+.4f}j"
         tc = f"{m.time_constant_s:8.2f}" if m.time_constant_s is not None else " " * 8
-        print(f"{m.name:<18} {ev:>22} {m.wn_radps:9.4f} {m.zeta:7.3f} {tc}  {m.stable}")
+        print(f"{m.name:<20} {ev:>22} {m.wn_radps:9.4f} {m.zeta:7.3f} {tc}  {m.stable}")
     return 0
 
 
