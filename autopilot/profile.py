@@ -10,6 +10,7 @@ tune --out`` writes one wherever it is told).
 
 from __future__ import annotations
 
+import hashlib
 import math
 from pathlib import Path
 from typing import Literal
@@ -20,12 +21,22 @@ from pydantic import Field, ValidationError
 from aircraft import MODELS_DIR
 from aircraft.trim_spec import TrimSettings
 from autopilot.profile_base import GuardSpec, PIDSpec, ProfileBase
-from autopilot.profile_sections import ActuatorSpec, FittedModel, Identified, SignSpec
+from autopilot.profile_sections import (
+    ActuatorSpec,
+    AirframeRecord,
+    FittedModel,
+    Identified,
+    SignSpec,
+)
 from tracker.config import Frozen, first_error, load_yaml, read_config_mapping
 
 PROFILE_NAME = "autopilot.yaml"
+# written into an airframe XML derived from another (its mass and inertia scaled), with the
+# source's SHA-256 after it: the source's profile still belongs to it
+DERIVED_MARK = "uavtrack-sim: derived from sha256:"
 OWN_PROFILE_NAME = "own_autopilot.yaml"
 __all__ = [
+    "AirframeRecord",
     "AutopilotProfile",
     "GuardSpec",
     "PIDSpec",
@@ -171,3 +182,35 @@ def write_identified(
     with open(target or source, "w") as f:
         f.write(header)
         yaml.safe_dump(raw, f, sort_keys=False, default_flow_style=None)
+
+
+def airframe_record(aircraft: str) -> AirframeRecord:
+    """The record of ``aircraft`` (ours, a bundled JSBSim name or an XML path) as it is now."""
+    from aircraft.jsbsim_load import aircraft_xml
+
+    xml = Path(aircraft_xml(aircraft))
+    return AirframeRecord(name=xml.stem, xml_sha256=hashlib.sha256(xml.read_bytes()).hexdigest())
+
+
+def airframe_mismatch(profile, aircraft: str) -> str | None:
+    """Why ``profile`` is not for ``aircraft`` (one phrase), or None: it is (or it has no
+    record to tell). A copy of the airframe that declares itself derived from the recorded
+    XML (``DERIVED_MARK``: a Monte-Carlo run's scaled mass and inertia) is the airframe."""
+    rec = profile.airframe
+    if rec is None:
+        return None
+    now = airframe_record(aircraft)
+    if now.name != rec.name:
+        return f"it was made for the airframe {rec.name!r}, not {now.name!r}"
+    if now.xml_sha256 == rec.xml_sha256:
+        return None
+    from aircraft.jsbsim_load import aircraft_xml
+
+    if f"{DERIVED_MARK}{rec.xml_sha256}" in Path(aircraft_xml(aircraft)).read_text(
+        errors="replace"
+    ):
+        return None
+    return (
+        f"it was made for {rec.name}.xml with SHA-256 {rec.xml_sha256[:12]}..., and that file "
+        f"is now {now.xml_sha256[:12]}... (changed since it was tuned)"
+    )

@@ -10,7 +10,7 @@ import numpy as np
 from pydantic import Field, field_validator, model_validator
 
 from autopilot.pid import PIDGains
-from autopilot.profile_sections import Identified, TrimSpec, TuneReport
+from autopilot.profile_sections import AirframeRecord, Identified, TrimSpec, TuneReport
 from tracker.config import EnvelopeSpec, Frozen
 
 _UNBOUNDED = {"allow_inf_nan": True}  # .inf: no limit (a nan is still refused, by _no_nan)
@@ -59,6 +59,9 @@ class GuardSpec(Frozen):
 
 
 class ProfileBase(Frozen):
+    # the airframe it was made for (None: a profile written before the record existed, not
+    # checked); ``autopilot.profile.airframe_mismatch``
+    airframe: AirframeRecord | None = None
     envelope: EnvelopeSpec
     guard: GuardSpec = GuardSpec()
     rate_hz: float = Field(

@@ -112,10 +112,12 @@ class LoopPoint(Frozen):
 
 
 class LoopReport(Frozen):
-    """How one loop was designed: what stopped its bandwidth from going higher, and where."""
+    """How one loop was designed: what stopped its bandwidth from going higher, and where;
+    ``missed``: the targets it misses with every loop closed (none: it meets them all)."""
 
     limited_by: str
     points: tuple[LoopPoint, ...]
+    missed: tuple[str, ...] = ()
     identified_bw_hz: tuple[float, ...] = ()  # on JSBSim, at the same airspeeds (if any)
     identified_overshoot_pct: tuple[float, ...] = ()  # its step on JSBSim, at those airspeeds
 
@@ -131,3 +133,27 @@ class TuneReport(Frozen):
     envelope_note: str | None = None  # why v_min is above 1.3 x the lowest trim speed
     loops: dict[str, LoopReport]
     seconds: float | None = None  # how long the tune took (wall clock; a record, not a check)
+    # every loop meets its targets with the others closed; false: a profile `tune --accept`
+    # wrote all the same (a run with it says so at its start)
+    targets_met: bool = True
+
+    @model_validator(mode="after")
+    def _met_is_what_the_loops_say(self) -> TuneReport:
+        missed = [name for name, r in self.loops.items() if r.missed]
+        if self.targets_met and missed:
+            raise ValueError(f"targets_met: true, but the {', '.join(missed)} loop(s) miss targets")
+        return self
+
+    def misses(self) -> list[str]:
+        """One phrase per loop that misses its targets: "pitch: overshoot 123 %, ..."."""
+        return [f"{name}: {', '.join(r.missed)}" for name, r in self.loops.items() if r.missed]
+
+
+class AirframeRecord(Frozen):
+    """The airframe a profile was made for: its model name (the XML file's stem) and the
+    SHA-256 of that XML file's bytes. A scenario that flies the profile on another airframe,
+    or on this one changed since, is refused (``profile_check: false`` flies it with a
+    warning): gains tuned for one airframe say nothing about another."""
+
+    name: str = Field(min_length=1)
+    xml_sha256: str = Field(pattern=r"^[0-9a-f]{64}$")

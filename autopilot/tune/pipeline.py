@@ -26,7 +26,7 @@ from aircraft.jsbsim_plant import JSBSimPlant
 from aircraft.linear import linearize
 from aircraft.trim import TrimError, trim
 from aircraft.trim_spec import DEFAULT_SETTINGS
-from autopilot.profile import AutopilotProfile
+from autopilot.profile import AutopilotProfile, airframe_record
 from autopilot.profile_sections import LoopReport, TuneReport
 from autopilot.tune import design as d
 from autopilot.tune import stages
@@ -122,8 +122,10 @@ def tune(aircraft: str, s: TuneSettings = TuneSettings(), step: Step = lambda _:
         envelope_note=note,
         loops=reports,
         seconds=round(seconds, 1),
+        targets_met=not any(r.missed for r in reports.values()),
     )
-    return Tuned(profile.model_copy(update={"tuned": tuned}), env, seconds, s.altitude_m)
+    update = {"tuned": tuned, "airframe": airframe_record(aircraft)}
+    return Tuned(profile.model_copy(update=update), env, seconds, s.altitude_m)
 
 
 def _design_at(plant, s: TuneSettings, settings, env: Envelope, v_lo: float, rudder, step):

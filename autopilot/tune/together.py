@@ -1,6 +1,7 @@
 """Every designed loop judged with all the others closed (``tune``'s step 5): a loop that
 misses a hard target (stability, margins) there has the loops around it turned down, or
-itself when none is; the soft targets it then misses are named in its report."""
+itself when none is; the soft targets it then misses are named in its report (``missed``:
+every target it misses there, which makes the profile's ``targets_met`` false)."""
 
 from __future__ import annotations
 
@@ -69,7 +70,8 @@ def together(points, p: AutopilotProfile, defs, reports):
         missed = [v for v in c.violations if v not in rep.limited_by]
         if missed:
             limit += f"; with every loop closed it misses {', '.join(missed)}"
-        out[name] = d.report(points, c, limit, name == "yaw")
+        rep_out = d.report(points, c, limit, name == "yaw")
+        out[name] = rep_out.model_copy(update={"missed": tuple(dict.fromkeys(c.violations))})
     return p, out
 
 

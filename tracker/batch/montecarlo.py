@@ -193,10 +193,23 @@ def scaled_airframe(
         text = scale(tag, inertia_scale, text)
     if not write:
         return src
+    text = _mark_derived(text, src)
     dst = work / "models" / aircraft / f"{aircraft}.xml"
     dst.parent.mkdir(parents=True, exist_ok=True)
     dst.write_text(text)
     return dst
+
+
+def _mark_derived(text: str, src: Path) -> str:
+    """``text`` with a comment naming the SHA-256 of the airframe it was derived from: the
+    source's profile (its ``airframe`` record) still belongs to the scaled copy."""
+    import hashlib
+
+    from autopilot.profile import DERIVED_MARK
+
+    mark = f"<!-- {DERIVED_MARK}{hashlib.sha256(src.read_bytes()).hexdigest()} -->\n"
+    head, sep, rest = text.partition("?>\n") if text.startswith("<?xml") else ("", "", text)
+    return head + sep + mark + rest
 
 
 def scaled_profile(base: dict, aircraft: str, factor: float, work: Path, write: bool = True):

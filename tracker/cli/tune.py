@@ -11,6 +11,8 @@ from tracker.cli.args import ALTITUDE, positive_up_to, whole_in
 from tracker.errors import UserError
 from tracker.outputs import check_out_file
 
+EXIT_MISSED = 1  # a profile whose loops miss their targets, written but not accepted
+
 
 def _cmd_tune(args: argparse.Namespace) -> int:
     from tqdm import tqdm
@@ -61,7 +63,29 @@ def _cmd_tune(args: argparse.Namespace) -> int:
     elif not args.quiet:
         print(tune_table(tuned, args.aircraft))
     print(f"wrote {out}", file=sys.stderr if args.json else sys.stdout)
-    return 0
+    return _verdict(tuned.profile.tuned, out, args.accept)
+
+
+def _verdict(rep, out: Path, accept: bool) -> int:
+    """0 when every loop meets its targets; else a warning line per loop that misses them
+    (whatever --quiet or --json: a poor profile is never silent) and exit 1 unless --accept."""
+    if rep.targets_met:
+        return 0
+    for miss in rep.misses():
+        print(f"uavtrack-sim: warning: the {miss} (with every loop closed)", file=sys.stderr)
+    if accept:
+        print(
+            f"uavtrack-sim: warning: {out} written with targets_met: false (--accept); a run "
+            "with it says so at its start",
+            file=sys.stderr,
+        )
+        return 0
+    print(
+        f"uavtrack-sim: error: {out} misses its targets (written with targets_met: false); "
+        "--accept to take it as it is",
+        file=sys.stderr,
+    )
+    return EXIT_MISSED
 
 
 def tune_table(tuned, aircraft: str) -> str:
@@ -89,6 +113,7 @@ def tune_table(tuned, aircraft: str) -> str:
         )
     if rep.envelope_note:
         lines.append(rep.envelope_note)
+    lines += [f"warning: the {miss}" for miss in rep.misses()]
     return "\n".join(lines)
 
 
@@ -113,4 +138,9 @@ def add_tune(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-identify", action="store_true", help="skip the identification on JSBSim")
     p.add_argument("--json", action="store_true", help="print the profile as JSON")
     p.add_argument("--quiet", action="store_true", help="no progress bar, no table")
+    p.add_argument(
+        "--accept",
+        action="store_true",
+        help="exit 0 with a profile whose loops miss their targets (exit 1 without)",
+    )
     p.set_defaults(func=_cmd_tune)

@@ -48,6 +48,12 @@ def load_scenario_profile(scn: Scenario):
             f"profile: {path} is a profile of kind {prof.kind!r}; autopilot: {scn.autopilot} "
             f"needs one of kind {scn.autopilot!r}"
         )
+    from autopilot.profile_check import ProfileMismatch, check_profile
+
+    try:  # made for this airframe? (a warning, once, when flown anyway or poorly tuned)
+        check_profile(prof, path, scn.aircraft, scn.profile_check)
+    except ProfileMismatch as exc:
+        raise ScenarioError(str(exc)) from None
     return prof
 
 

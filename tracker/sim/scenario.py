@@ -61,6 +61,9 @@ class Scenario(Frozen):
     aircraft: str = DEFAULT_AIRCRAFT  # ours, a bundled JSBSim name, an .xml path, or "kinematic"
     profile: str | None = None  # autopilot profile YAML; default: the airframe's own
     autopilot: AutopilotKind = "python"  # who flies the inner loops (sections.AutopilotKind)
+    # refuse a profile made for another airframe (its record: name and XML hash); false: fly
+    # it anyway, with a warning (autopilot.profile.airframe_mismatch)
+    profile_check: bool = True
     kinematic: KinematicSpec = KinematicSpec()
     origin: OriginSpec = OriginSpec()
     sim_hz: float = Field(120.0, gt=0, le=MAX_RATE_HZ)
@@ -155,6 +158,7 @@ class Scenario(Frozen):
                 "the kinematic aircraft holds its altitude exactly, so a vertical wind cannot act",
             ),
             (kinematic and self.profile is not None, "profile", "JSBSim aircraft only"),
+            (kinematic and not self.profile_check, "profile_check", "JSBSim aircraft only"),
             (kinematic and self.autopilot != "python", "autopilot", "JSBSim aircraft only"),
             (kinematic and self.origin != OriginSpec(), "origin", "JSBSim aircraft only"),
             (

@@ -2,6 +2,8 @@
 # Envelope 22.41-44.13 m/s: 1.3 x the lowest trim speed to the fastest at <= 90 % throttle. Gains designed on the sampled linear
 # models at the `tuned.speeds_mps` (phase margin >= 45 deg, gain margin >= 6 dB, overshoot <= 10 %), scheduled with airspeed
 # about `schedule_mps`; `identified`: the bandwidths on JSBSim at the same airspeeds. `tuned.loops.*.limited_by` says what stops each loop.
+# the airframe this profile was made for: a scenario flying it on another is refused
+airframe: {name: J3Cub, xml_sha256: a0a0a59d7f914243ffa7dd84f4399fdc2b98f78175f39faf030489612ddd7ce5}
 envelope: {v_min_mps: 22.41, v_max_mps: 44.13}
 guard: {min_height_agl_m: 2.0, max_bank_deg: 80.0, max_pitch_deg: 60.0, stall_alpha_rad: 0.1673,
   stall_hold_s: 2.0}

@@ -12,6 +12,8 @@
 # the airframe data: its command conventions are the loops' own; its servos lag 0.05 s
 # (tools/make_airframe.py) and the throttle acts at once (the propeller's ~0.02 s is left to
 # the trim's settle); where the trim looks (alpha between -0.2 and 0.45 rad)
+# the airframe this profile was made for: a scenario flying it on another is refused
+airframe: {name: aerosonde, xml_sha256: 0f07d14488e68f704c28a8702c59c718dc420a00eaf96db683a55458d8ffbdb8}
 envelope: {v_min_mps: 20.0, v_max_mps: 35.0}
 rate_hz: 20.0
 signs: {elevator: 1, aileron: 1, rudder: 1}

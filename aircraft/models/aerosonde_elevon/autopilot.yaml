@@ -2,6 +2,8 @@
 # Envelope 21.13-38.37 m/s: 1.3 x the lowest trim speed to the fastest at <= 90 % throttle. Gains designed on the sampled linear
 # models at the `tuned.speeds_mps` (phase margin >= 45 deg, gain margin >= 6 dB, overshoot <= 10 %), scheduled with airspeed
 # about `schedule_mps`; `identified`: the bandwidths on JSBSim at the same airspeeds. `tuned.loops.*.limited_by` says what stops each loop.
+# the airframe this profile was made for: a scenario flying it on another is refused
+airframe: {name: aerosonde_elevon, xml_sha256: 16a50469f30a67c41269395a758843ba9304d4776cf546083e568480bf1f520a}
 envelope: {v_min_mps: 21.13, v_max_mps: 38.37}
 guard: {min_height_agl_m: 2.0, max_bank_deg: 80.0, max_pitch_deg: 60.0, stall_alpha_rad: 0.2251,
   stall_hold_s: 2.0}

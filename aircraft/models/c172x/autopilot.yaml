@@ -2,6 +2,8 @@
 # Envelope 27.63-64.45 m/s: 1.3 x the lowest trim speed to the fastest at <= 90 % throttle. Gains designed on the sampled linear
 # models at the `tuned.speeds_mps` (phase margin >= 45 deg, gain margin >= 6 dB, overshoot <= 10 %), scheduled with airspeed
 # about `schedule_mps`; `identified`: the bandwidths on JSBSim at the same airspeeds. `tuned.loops.*.limited_by` says what stops each loop.
+# the airframe this profile was made for: a scenario flying it on another is refused
+airframe: {name: c172x, xml_sha256: b736f4b7560d5aab4d2a69026798be1d369b2b2bb5ddcf627aebfd441ba71840}
 envelope: {v_min_mps: 27.63, v_max_mps: 64.45}
 guard: {min_height_agl_m: 2.0, max_bank_deg: 80.0, max_pitch_deg: 60.0, stall_alpha_rad: 0.3022,
   stall_hold_s: 2.0}

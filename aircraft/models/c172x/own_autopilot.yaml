@@ -8,6 +8,8 @@
 # by identification, with this autopilot's altitude hold closed (kp 0.1, ki/kp 0.02: B_v 0.21
 # Hz, 6 % overshoot at 46 m/s; kp 0.1, ki/kp 0.1 overshot 21 %). `identified` is written by
 # `python tools/identify_profile.py --aircraft c172x --autopilot jsbsim --speeds ...`.
+# the airframe this profile was made for: a scenario flying it on another is refused
+airframe: {name: c172x, xml_sha256: b736f4b7560d5aab4d2a69026798be1d369b2b2bb5ddcf627aebfd441ba71840}
 kind: jsbsim
 envelope: {v_min_mps: 27.63, v_max_mps: 64.45}
 rate_hz: 20.0
