@@ -145,8 +145,12 @@ class TuneReport(Frozen):
         return self
 
     def misses(self) -> list[str]:
-        """One phrase per loop that misses its targets: "pitch: overshoot 123 %, ..."."""
-        return [f"{name}: {', '.join(r.missed)}" for name, r in self.loops.items() if r.missed]
+        """One phrase per loop that misses its targets: "the pitch loop misses overshoot ..."."""
+        return [
+            f"the {name} loop misses {', '.join(r.missed)}"
+            for name, r in self.loops.items()
+            if r.missed
+        ]
 
 
 class AirframeRecord(Frozen):

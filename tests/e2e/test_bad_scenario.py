@@ -169,7 +169,8 @@ def test_GIVEN_an_aircraft_file_jsbsim_cannot_load_WHEN_run_THEN_one_line_naming
 ):
     xml = _airframe(tmp_path, name.replace("-", "_"), text)
     out = tmp_path / "out"
-    sets = (f"aircraft={xml}", f"profile={PROFILE}", "duration_s=2", "t_settle_s=1")
+    sets = (f"aircraft={xml}", f"profile={PROFILE}", "profile_check=false", "duration_s=2")
+    sets += ("t_settle_s=1",)  # the Aerosonde's profile on a renamed copy: flown anyway
     res = cli_here(capsys, "run", JSB, "--quiet", "--out", out, "--set", *sets)
     assert_bad_input(res, "aircraft", str(xml), why, nothing_at=out)
     assert "root:" not in res.err  # the XXE's entity was not expanded
@@ -251,7 +252,8 @@ def test_GIVEN_an_aircraft_with_an_output_directive_WHEN_flown_THEN_its_file_nev
     directive = f'<output name="{target}" type="CSV" rate="20"><rates>ON</rates></output>'
     xml = _airframe(tmp_path, "outputs", own.replace("</fdm_config>", directive + "</fdm_config>"))
     out = tmp_path / "out"
-    sets = (f"aircraft={xml}", f"profile={PROFILE}", "duration_s=2", "t_settle_s=1")
+    sets = (f"aircraft={xml}", f"profile={PROFILE}", "profile_check=false", "duration_s=2")
+    sets += ("t_settle_s=1",)  # the Aerosonde's profile on a renamed copy: flown anyway
     res = cli_here(capsys, "run", JSB, "--quiet", "--out", out, "--set", *sets)
     assert res.rc == 0, res.err
     assert json.loads((out / "summary.json").read_text())["sim_time_s"] == 2.0

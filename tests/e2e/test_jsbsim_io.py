@@ -62,6 +62,7 @@ def test_GIVEN_an_aircraft_with_an_output_directive_WHEN_it_flies_THEN_the_named
         "--set",
         f"aircraft={xml}",
         f"profile={PROFILE}",
+        "profile_check=false",  # the Aerosonde's profile on a renamed copy: flown anyway
         "duration_s=4",
         "t_settle_s=1",
         "--out",

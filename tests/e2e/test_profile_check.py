@@ -68,7 +68,7 @@ def test_a_report_that_claims_its_targets_met_while_a_loop_misses_is_refused():
     rep = TuneReport.model_validate(
         {"speeds_mps": [40.0], "loops": {"pitch": loop}, "targets_met": False}
     )
-    assert rep.misses() == ["pitch: overshoot 123 % at 40 m/s"]
+    assert rep.misses() == ["the pitch loop misses overshoot 123 % at 40 m/s"]
 
 
 def test_the_c172x_with_the_aerosondes_profile_is_refused_in_one_line(tmp_path):
@@ -119,5 +119,5 @@ def test_a_profile_tuned_short_of_its_targets_says_so_before_the_flight(tmp_path
     rc, lines = _flight_output(scn, "--out", tmp_path / "out", "--set", f"profile={poor}", *SHORT)
     assert rc == 0, lines
     warn = [i for i, line in enumerate(lines) if "targets_met: false" in line]
-    assert len(warn) == 1 and "pitch: overshoot 123 %" in lines[warn[0]], lines
+    assert len(warn) == 1 and "the pitch loop misses overshoot 123 %" in lines[warn[0]], lines
     assert warn[0] < next(i for i, line in enumerate(lines) if line.startswith("status"))

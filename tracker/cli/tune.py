@@ -72,7 +72,7 @@ def _verdict(rep, out: Path, accept: bool) -> int:
     if rep.targets_met:
         return 0
     for miss in rep.misses():
-        print(f"uavtrack-sim: warning: the {miss} (with every loop closed)", file=sys.stderr)
+        print(f"uavtrack-sim: warning: {miss} (with every loop closed)", file=sys.stderr)
     if accept:
         print(
             f"uavtrack-sim: warning: {out} written with targets_met: false (--accept); a run "
@@ -113,7 +113,7 @@ def tune_table(tuned, aircraft: str) -> str:
         )
     if rep.envelope_note:
         lines.append(rep.envelope_note)
-    lines += [f"warning: the {miss}" for miss in rep.misses()]
+    lines += [f"warning: {miss} with every loop closed" for miss in rep.misses()]
     return "\n".join(lines)
 
 
