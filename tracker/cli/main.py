@@ -28,6 +28,7 @@ from tracker.cli.args import (
 from tracker.cli.batch import add_batch
 from tracker.cli.compare import add_compare
 from tracker.cli.identify import add_identify
+from tracker.cli.recover import add_recover
 from tracker.cli.replay import add_replay
 from tracker.cli.run import add_run
 from tracker.cli.schema import add_schema
@@ -35,6 +36,7 @@ from tracker.cli.stdout import StdoutError, guarded_stdout
 from tracker.cli.tune import add_tune
 from tracker.config import one_line
 from tracker.errors import ExitStatus, UserError
+from tracker.flight.signals import exit_code
 
 EXIT_FAILED = ExitStatus.FAILED  # a fault that is not bad input: stdout could not take the output
 EXIT_USAGE = ExitStatus.USAGE
@@ -187,6 +189,7 @@ ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
     add_identify,
     add_tune,
     add_replay,
+    add_recover,
     add_batch,
     add_compare,
     _add_bench,
@@ -258,9 +261,9 @@ def _call(args: argparse.Namespace) -> int:
         except UserError as exc:  # one line, whatever it echoes (a key, a file name), and not
             print(f"uavtrack-sim: error: {one_line(str(exc))}", file=sys.stderr)
             return EXIT_USAGE  # the warnings of the work it abandoned
-        except KeyboardInterrupt:  # outside a flight (which finalises its own log): trim...
+        except KeyboardInterrupt as exc:  # outside a flight (which finalises its own log)...
             print("uavtrack-sim: interrupted", file=sys.stderr)
-            rc = EXIT_INTERRUPTED
+            rc = exit_code(exc)  # 128 + the signal: Ctrl-C 130, SIGTERM 143, SIGHUP 129
     for w in held:  # said after a command that did not end in bad input
         warnings.warn_explicit(w.message, w.category, w.filename, w.lineno, registry={})
     return rc

@@ -29,6 +29,7 @@ KIND_KEYS = {
     "wind.shear": "a wind that varies with height (JSBSim)",
     "wind.down_mps": "a vertical degree of freedom (the kinematic aircraft holds its altitude)",
     "profile": "an autopilot profile (JSBSim aircraft only)",
+    "profile_check": "an autopilot profile to check (JSBSim aircraft only)",
     "autopilot": "a choice of autopilot (JSBSim aircraft only)",
     "origin": "a geodetic origin (JSBSim aircraft only)",
     "kinematic": "the kinematic inner loops (aircraft: kinematic only)",

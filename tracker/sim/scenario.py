@@ -62,6 +62,9 @@ class Scenario(Frozen):
     aircraft: str = DEFAULT_AIRCRAFT  # a registered kind (kinematic) or a JSBSim airframe
     profile: str | None = None  # autopilot profile YAML; default: the airframe's own
     autopilot: str = "python"  # who flies a JSBSim airframe's inner loops (autopilot.kinds)
+    # refuse a profile made for another airframe (its record: name and XML hash); false: fly
+    # it anyway, with a warning (autopilot.profile.airframe_mismatch)
+    profile_check: bool = True
     kinematic: KinematicSpec = KinematicSpec()
     origin: OriginSpec = OriginSpec()
     sim_hz: float = Field(120.0, gt=0, le=MAX_RATE_HZ)
