@@ -241,3 +241,10 @@ def test_the_readmes_links_into_the_docs_resolve():
     assert len(local) > 10
     assert [link for link in local if not (ROOT / link).exists()] == []
     assert len(text.splitlines()) <= 300  # a front page
+
+
+def test_the_schema_command_refuses_an_argument_in_one_line(capsys):
+    assert main(["schema", "scenarios/low2010_auto.yaml"]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert captured.err.count("\n") == 1 and "unrecognized arguments" in captured.err
