@@ -2,11 +2,13 @@
 
 ``docs/reference/_generated/*.md`` (not in git) are included by the reference pages; a key
 without a meaning, or a meaning that names no key, is a Sphinx warning (an error under
-``make docs``'s ``-W``).
+``make docs``'s ``-W``). The built site also carries ``scenario.schema.json``, the output of
+``uavtrack-sim schema``.
 """
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import refpages
@@ -38,6 +40,16 @@ def _generate(app) -> None:
         log.warning(problem, type="uavtrack", subtype="reference")
 
 
+def _schema(app, exception) -> None:
+    """The site carries the scenario format's JSON Schema beside its pages."""
+    if exception is None and app.builder.format == "html":
+        from tracker.cli.schema import scenario_json_schema
+
+        text = json.dumps(scenario_json_schema(), indent=2) + "\n"
+        (Path(app.outdir) / "scenario.schema.json").write_text(text)
+
+
 def setup(app):
     app.connect("builder-inited", _generate)
+    app.connect("build-finished", _schema)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
