@@ -14,6 +14,8 @@ from pathlib import Path
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from tracker.errors import one_line  # noqa: F401  (here too: the loaders' one-line errors)
+
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when present: ~20x faster
 _DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # and its dumper: ~30x faster
 MAX_CONFIG_BYTES = 1 << 20  # 1 MiB: a scenario or a profile file above it is refused
@@ -68,14 +70,6 @@ def read_config_mapping(path: Path, what: str) -> dict:
     if not isinstance(raw, dict):
         raise ValueError(f"{path}: a {what} must be a mapping of keys")
     return raw
-
-
-def one_line(text: str) -> str:
-    """``text`` with every unprintable character (a newline, a control byte) escaped: a
-    message that echoes a user's key or file name stays on one line."""
-    if text.isprintable():
-        return text
-    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
 def _key(loc: tuple) -> str:

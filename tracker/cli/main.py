@@ -33,8 +33,7 @@ from tracker.cli.replay import add_replay
 from tracker.cli.run import add_run
 from tracker.cli.stdout import StdoutError, guarded_stdout
 from tracker.cli.tune import add_tune
-from tracker.config import one_line
-from tracker.errors import UserError
+from tracker.errors import UserError, one_line
 
 EXIT_FAILED = 1  # a fault that is not bad input: stdout could not take the output
 EXIT_USAGE = 2

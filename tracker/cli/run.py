@@ -5,12 +5,15 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from tracker.cli.args import add_set_argument
 from tracker.cli.stdout import silence
 from tracker.cli.text import table
 from tracker.errors import UserError
-from tracker.flight.summary import RunSummary
+
+if TYPE_CHECKING:  # the parser imports this module: the flight's modules only to fly
+    from tracker.flight.summary import RunSummary
 
 
 def _cmd_run(args: argparse.Namespace) -> int:

@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable
+from typing import TYPE_CHECKING
 
-from tracker.laws.design import Design
+if TYPE_CHECKING:  # the design (and numpy behind it) only for the ``design`` command
+    from tracker.laws.design import Design
 
 
 def table(rows: Iterable[tuple[str, str]], title: str | None = None) -> str:
