@@ -15,6 +15,8 @@ index is the position in ``TOPICS``. Kinds (payload doubles are little-endian fl
   POSE       x, y, z, phi, theta, psi in frame "ned": a foxglove.PoseInFrame
   TRANSFORM  the same six: a foxglove.FrameTransform "ned" -> "aircraft"
   METADATA   a JSON object {"name": str, "data": {str: str}} (topic and time unused)
+  POSE_TF    the same six: the PoseInFrame on the frame's topic, then the FrameTransform on
+             /tf at the same time (one frame and one quaternion for the two messages)
 Usage: ``python -m tracker.log.sink OUT.mcap``: writes READY on stdout once set up, exits 0
 once the file is finalised, or EXIT_UNWRITTEN (the reason on stdout, no traceback) if the file
 system refused it.
@@ -40,7 +42,7 @@ from tracker.log.wire import PoseEncoder, TransformEncoder, doubles_encoder
 from tracker.peak_rss import report_at_exit
 
 FRAME = struct.Struct("<BHQI")
-KIND_PROTOBUF, KIND_DOUBLES, KIND_POSE, KIND_TRANSFORM, KIND_METADATA = range(5)
+KIND_PROTOBUF, KIND_DOUBLES, KIND_POSE, KIND_TRANSFORM, KIND_METADATA, KIND_POSE_TF = range(6)
 POSE_DOUBLES = 6  # x, y, z, phi, theta, psi: the payload of POSE and TRANSFORM frames
 _POSE = struct.Struct(f"<{POSE_DOUBLES}d")
 READY = b"R"
@@ -58,6 +60,7 @@ TOPICS: dict[str, type] = {
     "/navigation": NavigationSampleMsg,  # appended: the topic index of every other stays
 }
 TOPIC_INDEX = {topic: i for i, topic in enumerate(TOPICS)}
+_TF = TOPIC_INDEX["/tf"]
 
 
 def frame(kind: int, topic_index: int, t_ns: int, payload: bytes) -> bytes:
@@ -93,6 +96,12 @@ class _Encoders:
         if kind == KIND_TRANSFORM:
             return self._tf(t_ns, (x, y, z), q)
         raise ValueError(f"unknown frame kind {kind}")
+
+    def pose_and_transform(self, t_ns: int, payload: bytes) -> tuple[bytes, bytes]:
+        """A POSE_TF frame's two messages: the PoseInFrame and the FrameTransform."""
+        x, y, z, phi, theta, psi = _POSE.unpack(payload)
+        q = quat_from_euler(phi, theta, psi)
+        return self._pose(t_ns, (x, y, z), q), self._tf(t_ns, (x, y, z), q)
 
 
 _MESSAGE_HEAD = struct.Struct("<BQHIQQ")  # opcode, record length, channel, sequence, 2 times
@@ -179,6 +188,11 @@ def sink(stream: BinaryIO, out_path: str, ready: Callable[[], None] | None = Non
                 if kind == KIND_METADATA:
                     meta = json.loads(payload)
                     w.add_metadata(meta["name"], meta["data"])
+                elif kind == KIND_POSE_TF:
+                    pose, tf = encoders.pose_and_transform(t_ns, payload)
+                    add(channels[index], t_ns, pose)
+                    add(channels[_TF], t_ns, tf)
+                    n += 2
                 else:
                     add(channels[index], t_ns, encode(kind, index, t_ns, payload))
                     n += 1

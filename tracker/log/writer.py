@@ -35,8 +35,8 @@ from tracker.log.sink import (
     KIND_DOUBLES,
     KIND_METADATA,
     KIND_POSE,
+    KIND_POSE_TF,
     KIND_PROTOBUF,
-    KIND_TRANSFORM,
     POSE_DOUBLES,
     READY,
     TOPIC_INDEX,
@@ -265,10 +265,10 @@ class McapLogger(Observer):
                     surfaces.pitch_cmd_rad if surfaces else math.nan,
                 )
             )
-        if pose_due:
+        if pose_due:  # /aircraft/pose and /tf from one frame (the writer makes both)
             pose = (st.x_m, st.y_m, -st.altitude_m, _finite(st.phi_rad), _finite(st.theta_rad))
-            self._put(self._pose_frame(KIND_POSE, self._i_pose, t_ns, *pose, st.psi_rad))
-            self._put(self._pose_frame(KIND_TRANSFORM, self._i_tf, t_ns, *pose, st.psi_rad))
+            self.messages += 1  # and one more in _put
+            self._put(self._pose_frame(KIND_POSE_TF, self._i_pose, t_ns, *pose, st.psi_rad))
 
     def close(self) -> None:
         """Hand over what is buffered and wait until the writer has finalised the file (summary,

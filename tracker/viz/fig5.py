@@ -29,16 +29,26 @@ class Fig5Process:
 
     def __init__(self) -> None:
         self._proc = spawn_module("tracker.viz.fig5", stdout=subprocess.PIPE)
+        self.sent = False  # the columns were handed over (``send``)
 
     def draw(self, cols: dict[str, np.ndarray], path: Path, title: str) -> None:
-        """Hand over the columns and wait for the figure; RuntimeError if it was not drawn.
-        Only the plotted samples of the plotted columns travel, so the helper's memory does
-        not grow with the run."""
+        """Hand over the columns and wait for the figure; RuntimeError if it was not drawn."""
+        self.send(cols, path, title)
+        self.finish()
+
+    def send(self, cols: dict[str, np.ndarray], path: Path, title: str) -> None:
+        """Hand over the columns: the figure is drawn on another core from here on, while the
+        caller goes on (``finish`` waits for it). Only the plotted samples of the plotted
+        columns travel, so the helper's memory does not grow with the run."""
         buf = io.BytesIO()
         np.savez(buf, **_plotted(cols))
         head = json.dumps({"path": str(path), "title": title}).encode() + b"\n"
         with contextlib.suppress(BrokenPipeError):  # the exit status below says what happened
             write_all(self._proc.stdin, head + buf.getvalue())
+        self.sent = True
+
+    def finish(self) -> None:
+        """Wait for the figure handed over by ``send``; RuntimeError if it was not drawn."""
         why = self.close()
         if self._proc.returncode == EXIT_UNWRITTEN:
             raise RuntimeError(f"not drawn: {why or 'an OS error'}")
@@ -46,7 +56,9 @@ class Fig5Process:
             raise RuntimeError(f"not drawn: status {self._proc.returncode}")
 
     def close(self) -> str:
-        """End the process (without a ``draw`` before, nothing is drawn); what it said."""
+        """End the process (without a ``send`` before, nothing is drawn); what it said."""
+        if self._proc.stdout.closed:  # closed already
+            return ""
         self._proc.stdin.close()
         try:
             said = self._proc.stdout.read().decode(errors="replace").strip()
