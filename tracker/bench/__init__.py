@@ -3,6 +3,12 @@ assertions)."""
 
 import argparse
 import math
+from collections.abc import Callable
+
+# Figures other parts of the package add to ``uavtrack-sim bench`` (e.g. the cost per
+# vehicle-second of a fleet's flight): (measure(res) -> more figures, rows(res) -> report lines);
+# ``measure`` sees the figures so far (``bare_jsbsim_steps_per_s`` among them) to take ratios.
+EXTRA: list[tuple[Callable[[dict], dict], Callable[[dict], list[tuple[str, str]]]]] = []
 
 
 def bounded(kind, lo: float, hi: float):

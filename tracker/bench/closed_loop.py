@@ -1,16 +1,18 @@
 """Benchmark: the closed loop against bare JSBSim on the same airframe, in one process.
 
 (a) bare JSBSim: trim, then ``run()`` in a tight loop;  (b) the full closed loop of
-``low2010_auto`` without logging;  (c) the same with the MCAP log;  plus the kinematic
-aircraft, the autopilot at 40 Hz and (b) with the navigation EKF (``tracker.bench.nav_cost``).
+``low2010_auto`` without logging;  (c) the same with the MCAP log (and again with the
+navigation EKF);  plus the kinematic aircraft, the autopilot at 40 Hz and (b) with the EKF
+(``tracker.bench.nav_cost``).
 Interleaved (a, b, c, k, a, b, c, k, ...) and repeated. On a shared machine
 interference only ever slows a repeat, so the rates are the best of the repeats and b/a, c/a
 their ratios; the median of each repeat's own ratio is printed beside them. Also: MCAP bytes
 per simulated second, the peak RSS of this process, the time from process start to the first
-simulated step, the end-to-end wall time of a 500 s run and the peak RSS of each of its processes
-(the flight, the MCAP writer, the fig5 helper: each its own, see ``tracker.peak_rss``), both in
-fresh processes, and a fixed Python loop's time to read it all against. Nothing here asserts a
-time: the figures are printed.
+simulated step, whole runs end to end (``tracker.bench.end_to_end``: the marginal cost per
+simulated second against bare JSBSim, the fixed cost, the share after the flight, and the peak
+RSS of each process of a 500 s run: the flight, the MCAP writer, the fig5 helper, each its own,
+see ``tracker.peak_rss``), and a fixed Python loop's time to read it all against. Nothing here
+asserts a time: the figures are printed.
 """
 
 from __future__ import annotations
@@ -27,12 +29,11 @@ from pathlib import Path
 
 from aircraft import DEFAULT_AIRCRAFT
 from tracker import peak_rss
-from tracker.bench import bounded, nav_cost
+from tracker.bench import EXTRA, bounded, end_to_end, nav_cost
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIO = ROOT / "scenarios" / "low2010_auto.yaml"
 FAST_AUTOPILOT_HZ = 40.0  # shows what the Python autopilot's rate costs
-_ROLES = ("flight", "mcap_sink", "fig5")  # the processes of a run, as they report themselves
 
 
 def _bare(seconds: float) -> float:
@@ -125,32 +126,13 @@ def _end_to_end_s(duration_s: float) -> tuple[float, dict[str, float]]:
     low2010_auto in a fresh process: the flight and its helpers (the MCAP writer, fig5).
     Each reads its own VmHWM as it exits (``tracker.peak_rss``): ``ru_maxrss`` of a child
     would carry this process's peak over."""
-    with tempfile.TemporaryDirectory() as tmp:
-        report = Path(tmp) / "peak_rss.txt"
-        code = (
-            "import sys\n"
-            "from tracker.peak_rss import report_at_exit\n"
-            "report_at_exit('flight')\n"
-            "from tracker.cli.main import main\n"
-            f"rc = main(['run', {str(SCENARIO)!r}, '--out', {tmp + '/out'!r}, '--quiet',"
-            f" '--set', 'duration_s={duration_s}', 't_settle_s={min(100.0, duration_s / 2)}'])\n"
-            "sys.exit(rc)\n"
-        )
-        t0 = time.perf_counter()
-        subprocess.run(
-            [sys.executable, "-c", code],
-            capture_output=True,
-            check=True,
-            env={**os.environ, peak_rss.ENV: str(report)},
-        )
-        wall = time.perf_counter() - t0
-        peaks = {role: kb / 1024 for role, _pid, kb in peak_rss.read_report(report)}
-        return wall, dict(sorted(peaks.items(), key=lambda kv: _ROLES.index(kv[0])))
+    r = end_to_end.timed_run(duration_s)
+    return r["wall_s"], r["peaks_mb"]
 
 
 def bench(seconds: float = 500.0, repeats: int = 7, long_run: bool = False) -> dict:
     os.environ.setdefault("MPLCONFIGDIR", tempfile.mkdtemp())
-    a, b, c, k, bytes_per_s, b_fast = [], [], [], [], [], []
+    a, b, c, c_ekf, k, bytes_per_s, b_fast = [], [], [], [], [], [], []
     b_ekf: dict[str, list[float]] = {name: [] for name in nav_cost.EKF}
     with tempfile.TemporaryDirectory() as tmp:
         fast = _profile_at(FAST_AUTOPILOT_HZ, Path(tmp))
@@ -160,6 +142,7 @@ def bench(seconds: float = 500.0, repeats: int = 7, long_run: bool = False) -> d
             steps, bps = _loop(seconds, log_dir=Path(tmp))
             c.append(steps)
             bytes_per_s.append(bps)
+            c_ekf.append(_loop(seconds, log_dir=Path(tmp), overrides=nav_cost.EKF["ekf"])[0])
             b_fast.append(_loop(seconds, profile=fast)[0])
             for name, overrides in nav_cost.EKF.items():
                 b_ekf[name].append(_loop(seconds, overrides=overrides)[0])
@@ -185,6 +168,8 @@ def bench(seconds: float = 500.0, repeats: int = 7, long_run: bool = False) -> d
         "kinematic_steps_per_s": max(k),
         "ratio_b_over_a": ratio(b),
         "ratio_c_over_a": ratio(c),
+        "loop_mcap_ekf_steps_per_s": max(c_ekf),
+        "ratio_c_ekf_over_a": ratio(c_ekf),
         "ratio_b_over_a_autopilot_fast": ratio(b_fast),
         **nav_cost.ratios(b_ekf, b, a),
         "ratio_b_over_a_paired_median": paired(b),
@@ -193,10 +178,13 @@ def bench(seconds: float = 500.0, repeats: int = 7, long_run: bool = False) -> d
         "peak_rss_mb_this_process": _mb(peak_rss.peak_rss_kb()),
         "start_to_first_step_s": _first_step_s(),
     }
-    for seconds_run in (500, 5000) if long_run else (500,):
-        wall, peaks = _end_to_end_s(float(seconds_run))
-        res[f"end_to_end_{seconds_run}s_wall_s"] = wall
-        res[f"end_to_end_{seconds_run}s_peak_rss_mb"] = peaks  # each process its own
+    res.update(end_to_end.end_to_end(max(a)))  # the 100 s and 500 s runs, end to end
+    if long_run:
+        wall, peaks = _end_to_end_s(5000.0)
+        res["end_to_end_5000s_wall_s"] = wall
+        res["end_to_end_5000s_peak_rss_mb"] = peaks  # each process its own
+    for measure, _rows in EXTRA:  # figures other parts of the package add (tracker.bench)
+        res.update(measure(res))
     return res
 
 
@@ -239,6 +227,7 @@ def print_report(res: dict) -> None:
             "c/a",
             f"{res['ratio_c_over_a']:.3f} (paired: {res['ratio_c_over_a_paired_median']:.3f})",
         ),
+        ("c/a with the EKF, a fix every sample", f"{res['ratio_c_ekf_over_a']:.3f}"),
         (
             f"b/a, autopilot at {FAST_AUTOPILOT_HZ:g} Hz",
             f"{res['ratio_b_over_a_autopilot_fast']:.3f}",
@@ -248,6 +237,7 @@ def print_report(res: dict) -> None:
         ("peak RSS (this process)", f"{res['peak_rss_mb_this_process']:.0f} MB"),
         ("process start -> first step", f"{res['start_to_first_step_s']:.2f} s"),
         ("machine: 5M-step Python loop", f"{res['python_loop_5M_s']:.2f} s"),
+        *end_to_end.rows(res),
     ]
     for seconds_run in (500, 5000):
         if f"end_to_end_{seconds_run}s_wall_s" in res:
@@ -260,6 +250,7 @@ def print_report(res: dict) -> None:
                     f"peak RSS of each process: {each}",
                 )
             )
+    rows += [row for _measure, more in EXTRA for row in more(res)]
     w = max(len(r[0]) for r in rows)
     for name, value in rows:
         print(f"  {name:<{w}}  {value}")

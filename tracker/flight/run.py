@@ -206,18 +206,14 @@ def _write_outputs(summary: RunSummary, f: _Flight, out: Path, fig, draw) -> Non
         f.unwritten.append(f"summary.json ({exc.strerror})")
     if fig is None:
         return
-    if fig.sent:  # handed over right after the flight: drawn meanwhile, its own verdict
-        try:
-            fig.finish()
-        except RuntimeError as exc:
-            f.unwritten.append(f"fig5.png ({exc})")
-        return
-    if f.fault == "output folder" or not os.access(out, os.W_OK | os.X_OK):
+    if not fig.sent and (f.fault == "output folder" or not os.access(out, os.W_OK | os.X_OK)):
         fig.close()
         f.unwritten.append("fig5.png")
     else:
-        try:
-            draw()
+        try:  # a figure handed over after the flight was drawn meanwhile: its own verdict
+            if not fig.sent:
+                draw()
+            fig.finish()
         except RuntimeError as exc:  # e.g. a full disk: the record is missing (exit 1)
             f.unwritten.append(f"fig5.png ({exc})")
 
@@ -253,12 +249,6 @@ def _draw(fig: Fig5Process, scn: Scenario, b: Built, cols: dict[str, np.ndarray]
         return
     title = f"{scn.name}: k_x = {b.design.kx:.3g}, k_y = {b.design.ky:.3g}, seed {scn.seed}"
     fig.send(cols, out / "fig5.png", title)
-
-
-def _draw_now(fig: Fig5Process, scn: Scenario, b: Built, cols: dict[str, np.ndarray], out: Path):
-    _draw(fig, scn, b, cols, out)
-    if fig.sent:
-        fig.finish()  # RuntimeError if it was not drawn
 
 
 def run_scenario(
@@ -301,7 +291,7 @@ def run_scenario(
         a = _judge(b, scn, f, cols)
     summary = _summary(scn, b, f, a, cols, wall0, setup_s)
     if out is not None:
-        _write_outputs(summary, f, out, fig, lambda: _draw_now(fig, scn, b, cols, out))
+        _write_outputs(summary, f, out, fig, lambda: _draw(fig, scn, b, cols, out))
         if f.unwritten and f.exit_code == EXIT_OK:  # e.g. a full disk: the record is missing
             f.exit_code = EXIT_FAILED
     kept = cols if keep_samples else None

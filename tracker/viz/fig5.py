@@ -48,7 +48,8 @@ class Fig5Process:
         self.sent = True
 
     def finish(self) -> None:
-        """Wait for the figure handed over by ``send``; RuntimeError if it was not drawn."""
+        """Wait for the figure handed over by ``send``; RuntimeError if it was not drawn
+        (nothing, if nothing was handed over)."""
         why = self.close()
         if self._proc.returncode == EXIT_UNWRITTEN:
             raise RuntimeError(f"not drawn: {why or 'an OS error'}")
