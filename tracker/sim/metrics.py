@@ -4,6 +4,7 @@ tracking verdict and the saturation episodes are in ``tracker.sim.verdict``)."""
 from __future__ import annotations
 
 import math
+from array import array
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -55,30 +56,25 @@ class BankRecorder(Observer):
     """Keeps the autopilot's bank command, the bank angle and the throttle at every aircraft
     step, on the tick clock t = k / sim_hz (the command logged in ``/aircraft/state``: held
     over the step that led to that state). Added to the loop only for aircraft with an
-    autopilot."""
+    autopilot. Hot path (every aircraft step): a sample is four doubles appended to one
+    ``array.array`` (a numpy row assignment costs ~5x more); ``arrays`` makes the columns."""
 
     per_tick = True
 
     def __init__(self, sim_hz: float, expected_samples: int = 1024):
         self._sim_hz = sim_hz
-        self._data = np.empty((max(1, expected_samples), 4))
+        self._data = array("d")
+        self._extend = self._data.extend
         self.n = 0
 
     def on_tick(self, k: int, state: AircraftState, cmd, surfaces) -> None:
         if surfaces is None:
             return
-        if self.n == self._data.shape[0]:
-            self._data = np.concatenate([self._data, np.empty_like(self._data)])
-        self._data[self.n] = (
-            k / self._sim_hz,
-            surfaces.bank_cmd_rad,
-            state.phi_rad,
-            state.throttle_norm,
-        )
+        self._extend((k / self._sim_hz, surfaces.bank_cmd_rad, state.phi_rad, state.throttle_norm))
         self.n += 1
 
     def arrays(self) -> dict[str, np.ndarray]:
-        d = self._data[: self.n]
+        d = np.array(self._data, dtype=float).reshape(self.n, 4)  # a copy: the array may grow
         return {
             "t_s": d[:, 0],
             "bank_cmd_rad": d[:, 1],
