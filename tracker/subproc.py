@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import subprocess
 import sys
@@ -35,3 +36,18 @@ def write_all(pipe, data) -> None:
         while done < size:
             with whole[done:] as rest:
                 done += pipe.write(rest)
+
+
+def widen_pipe(pipe, nbytes: int) -> None:
+    """Let the writer of ``pipe`` run up to ``nbytes`` ahead of its reader (Linux's default pipe
+    holds 64 KiB): a reader scheduled late on a busy machine then no longer stops the writer at
+    every full pipe. Where the system refuses (another OS, a lower ``fs.pipe-max-size``), the
+    pipe stays as it is: only the waiting changes."""
+    try:
+        import fcntl
+    except ImportError:  # not on Windows
+        return
+    set_size = getattr(fcntl, "F_SETPIPE_SZ", None)
+    if set_size is not None:
+        with contextlib.suppress(OSError):
+            fcntl.fcntl(pipe.fileno(), set_size, nbytes)

@@ -24,11 +24,6 @@ import struct
 import subprocess
 import threading
 from contextlib import contextmanager
-
-try:
-    import fcntl
-except ImportError:  # not on Windows
-    fcntl = None
 from pathlib import Path
 
 from foxglove_schemas_protobuf.Log_pb2 import Log
@@ -57,7 +52,7 @@ from tracker.messages import (
 )
 from tracker.navigation.wind import true_wind_ne
 from tracker.sim.loop import Observer
-from tracker.subproc import spawn_module, write_all
+from tracker.subproc import spawn_module, widen_pipe, write_all
 from tracker.units import NS_PER_S
 
 FLUSH_BYTES = 16 * 1024  # frames go to the writer process in pieces this size (~2.5 sim s)
@@ -110,17 +105,6 @@ def _doubles_frame(n: int):
 PIPE_BYTES = 1 << 20  # the pipe to the writer: ~140 simulated s of log at the default rates
 
 
-def _widen(pipe) -> None:
-    """Let the flight run up to PIPE_BYTES ahead of the writer process (Linux's default pipe
-    holds 64 KiB): on a busy machine the writer is scheduled late, and a flight that waits for
-    it at every full pipe loses its own time slices. Where the system refuses (another OS, a
-    lower ``fs.pipe-max-size``), the pipe stays as it is: only the waiting changes."""
-    set_size = getattr(fcntl, "F_SETPIPE_SZ", None) if fcntl is not None else None
-    if set_size is not None:
-        with contextlib.suppress(OSError):
-            fcntl.fcntl(pipe.fileno(), set_size, PIPE_BYTES)
-
-
 def _finite(v: float) -> float:
     return v if math.isfinite(v) else 0.0
 
@@ -143,7 +127,7 @@ class McapLogger(Observer):
         self.path = Path(path)
         self._proc = spawn_module("tracker.log.sink", str(self.path), stdout=subprocess.PIPE)
         self._pipe = self._proc.stdin
-        _widen(self._pipe)
+        widen_pipe(self._pipe, PIPE_BYTES)  # a busy machine schedules the writer late
         self._buf = bytearray()
         self._flushing = False  # True while a flush is under way (an interrupt may cut it)
         self._i_tracker, self._i_state = TOPIC_INDEX["/tracker"], TOPIC_INDEX["/aircraft/state"]
