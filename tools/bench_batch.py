@@ -1,7 +1,9 @@
 """Batch throughput: runs per minute with --jobs 1 and --jobs 2 on montecarlo_fig5 (500 s
-runs), and the per-run overhead (worker start, airframe load, trim) as a fraction of a run.
+runs), the time a 1000-run Monte-Carlo with --jobs 2 would take at that rate, and the per-run
+overhead (worker start, airframe load, trim) as a fraction of a run.
 
-    python tools/bench_batch.py [--runs-per-job 2]
+    python tools/bench_batch.py [--runs-per-job 2]   (--runs-per-job 50: the 1000-run figure
+                                                       extrapolated from 100 runs)
 Prints its figures; asserts nothing.
 """
 
@@ -56,6 +58,10 @@ def main() -> int:
     print("batch throughput, montecarlo_fig5 (500 s simulated per run), logs none")
     print(f"  jobs 1: {rates[1]:.2f} runs/min")
     print(f"  jobs 2: {rates[2]:.2f} runs/min  ({rates[2] / rates[1]:.2f}x jobs 1)")
+    print(
+        f"  1000 runs with --jobs 2: {1000 / rates[2]:.1f} min, extrapolated from "
+        f"{2 * args.runs_per_job} runs"
+    )
     print(
         f"  one run: {run_s:.2f} s wall, of which airframe load + trim + set-up {setup_s:.2f} s "
         f"({setup_s / run_s:.1%})"
