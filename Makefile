@@ -6,7 +6,7 @@ STAMP := $(VENV)/.installed
 
 .PHONY: demo test test-fast lint format clean
 
-$(STAMP): pyproject.toml setup.py tracker/navigation/_ekfc.c
+$(STAMP): pyproject.toml setup.py tracker/navigation/_ekfc.c autopilot/_apc.c
 	test -d $(VENV) || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e ".[dev]"

@@ -9,6 +9,8 @@ from setuptools import Extension, setup
 # (tracker.navigation.ekf_nav.ekf_block picks the kernel where it was built)
 setup(
     ext_modules=[
-        Extension("tracker.navigation._ekfc", ["tracker/navigation/_ekfc.c"], optional=True)
+        Extension("tracker.navigation._ekfc", ["tracker/navigation/_ekfc.c"], optional=True),
+        # the inner loops' arithmetic (autopilot/_apc.c; without it the Python step runs)
+        Extension("autopilot._apc", ["autopilot/_apc.c"], optional=True),
     ]
 )

@@ -11,16 +11,23 @@ around pure PID steps; every tick it returns the surface commands and its own se
 from __future__ import annotations
 
 import math
+from array import array
 from dataclasses import dataclass, replace
 from math import atan, cos, pi, sin
 from typing import NamedTuple
 
-from autopilot.pid import PIDGains, pid_start, pid_stepper
+from autopilot.pid import PIDGains, pid_constants, pid_start, pid_stepper
 from autopilot.profile import AutopilotProfile
 from tracker.angles import TWO_PI
 from tracker.messages import AircraftState, AutopilotCommand
 from tracker.units import G_MPS2
 
+try:  # the same arithmetic compiled (autopilot/_apc.c), where the package was built with it
+    from autopilot import _apc
+except ImportError:
+    _apc = None
+
+COMPILED = _apc is not None
 _new = tuple.__new__  # builds the SurfaceCommand without its Python-level __new__
 
 
@@ -49,9 +56,13 @@ class SurfaceCommand(NamedTuple):
 class Autopilot:
     """Steps at its own rate, the profile's ``rate_hz``: every integrator, rate limit, filter
     and the yaw washout advance by ``period_s = 1 / rate_hz`` per ``step``, whatever the tick
-    of the plant that calls it (the caller must call it once per period)."""
+    of the plant that calls it (the caller must call it once per period).
 
-    def __init__(self, profile: AutopilotProfile, trim: Trim):
+    ``step`` is ``step_py`` (the reference) or, where the package was built with it and
+    ``compiled`` is not False, the same arithmetic in C (``autopilot/_apc.c``: bit for bit the
+    same outputs, a fifth of the cost); the loops' state then lives in the kernel's memory."""
+
+    def __init__(self, profile: AutopilotProfile, trim: Trim, compiled: bool | None = None):
         self.p = profile
         self.trim = trim
         self.period_s = period_s = 1.0 / profile.rate_hz
@@ -85,6 +96,35 @@ class Autopilot:
         )
         self._pid_alt = pid_stepper(g_alt, period_s)
         self._pid_pitch = pid_stepper(profile.pitch.gains(sg.elevator), period_s)
+        gains = (profile.airspeed.gains(), g_psi, profile.roll.gains(sg.aileron), g_alt)
+        gains += (profile.pitch.gains(sg.elevator),)
+        self._mem = None
+        if compiled is None:
+            compiled = COMPILED
+        if compiled:
+            if _apc is None:
+                raise RuntimeError("the compiled inner loops (autopilot._apc) were not built")
+            self._mem = self._kernel_memory(gains)
+            self.step = self._step_compiled
+
+    def _kernel_memory(self, gains: tuple[PIDGains, ...]) -> bytearray:
+        """The kernel's bytearray (``_apc.c``'s layout): the PIDs' constants, the autopilot's."""
+        mem = bytearray(8 * _apc.SIZE)
+        m = memoryview(mem).cast("d")
+        for i, g in enumerate(gains):
+            m[_apc.OC + _apc.N_C * i : _apc.OC + _apc.N_C * (i + 1)] = array(
+                "d", pid_constants(g, self.period_s)
+            )
+        t = self.trim
+        consts = (self._bank_lim, self._k_beta, self._k_r, self._k_turn, self._k_bank)
+        consts += (self._schedule_mps or 0.0, self._washout_a, G_MPS2, t.throttle, t.elevator)
+        consts += (t.aileron, t.rudder, t.theta_rad, TWO_PI)
+        m[_apc.OA : _apc.OA + len(consts)] = array("d", consts)
+        m.release()
+        return mem
+
+    def _step_compiled(self, cmd: AutopilotCommand, s: AircraftState) -> SurfaceCommand:
+        return _new(SurfaceCommand, _apc.step(self._mem, cmd, s))
 
     def start(self, s: AircraftState) -> None:
         """Bumpless start at the current state (normally the trim point)."""
@@ -95,8 +135,15 @@ class Autopilot:
         self._s_alt = pid_start(s.altitude_m, t.theta_rad)
         self._s_pitch = pid_start(s.theta_rad, t.elevator)
         self._r_washed = 0.0
+        if self._mem is not None:
+            m = memoryview(self._mem).cast("d")
+            states = (self._s_v, self._s_psi, self._s_roll, self._s_alt, self._s_pitch)
+            for i, st in enumerate(states):
+                m[_apc.OS + 4 * i : _apc.OS + 4 * (i + 1)] = array("d", st)
+            m[_apc.OW] = 0.0
+            m.release()
 
-    def step(self, cmd: AutopilotCommand, s: AircraftState) -> SurfaceCommand:
+    def step_py(self, cmd: AutopilotCommand, s: AircraftState) -> SurfaceCommand:
         """One autopilot period (hot path: positional calls, constants bound in __init__)."""
         t = self.trim
         v = s.airspeed_mps if s.airspeed_mps > 1.0 else 1.0
@@ -154,3 +201,5 @@ class Autopilot:
                 self._s_pitch, theta, pitch_cmd, t.elevator, None, q_turn - s.q_radps
             )
         return _new(SurfaceCommand, (throttle, elevator, aileron, rudder, bank_cmd, pitch_cmd))
+
+    step = step_py  # the compiled step replaces it per instance (see the class docstring)

@@ -54,19 +54,25 @@ def pid_start(measurement: float, output: float) -> PIDState:
 PIDStep = Callable[..., tuple[float, PIDState]]
 
 
+def pid_constants(g: PIDGains, period_s: float) -> tuple[float, ...]:
+    """What one step of the loop ``g`` at ``period_s`` works with: (kp, ki, kd, the derivative
+    filter's gain, the largest output change per step, rate limited (1.0 or 0.0), out_min,
+    out_max, period_s); the compiled inner loops (``autopilot/_apc.c``) take the same."""
+    if not period_s > 0:
+        raise ValueError(f"PID period must be positive, got {period_s}")
+    d_gain = period_s / (g.tau_d_s + period_s)  # first-order filter of the derivative
+    du = g.rate_max_per_s * period_s  # inf: no rate limit
+    rate_limited = 1.0 if g.rate_max_per_s != INF else 0.0
+    return (g.kp, g.ki, g.kd, d_gain, du, rate_limited, g.out_min, g.out_max, period_s)
+
+
 def pid_stepper(g: PIDGains, period_s: float) -> PIDStep:
     """The step function of one loop, with its gains and period bound (hot path: constants as
     closure cells, no attribute lookups): ``step(s, setpoint, measurement, feedforward=0.0,
     error=None, measurement_rate=None) -> (u, new state)``. ``error`` overrides
     setpoint - measurement (e.g. a wrapped heading error). ``period_s`` is the time between two
     calls of ``step``: the integrator, the rate limit and the derivative filter advance by it."""
-    if not period_s > 0:
-        raise ValueError(f"PID period must be positive, got {period_s}")
-    kp, ki, kd = g.kp, g.ki, g.kd
-    d_gain = period_s / (g.tau_d_s + period_s)  # first-order filter of the derivative
-    du = g.rate_max_per_s * period_s  # inf: no rate limit
-    rate_limited = g.rate_max_per_s != INF
-    out_min, out_max = g.out_min, g.out_max
+    kp, ki, kd, d_gain, du, rate_limited, out_min, out_max, period_s = pid_constants(g, period_s)
 
     def step(
         s: PIDState,

@@ -42,12 +42,14 @@ def test_wheel_installs_and_flies_without_the_source_tree(tmp_path):
     with zipfile.ZipFile(wheel) as z:
         data = {n for n in z.namelist() if not n.endswith(".py") and ".dist-info/" not in n}
     compiled = "tracker/navigation/_ekfc" + importlib.machinery.EXTENSION_SUFFIXES[0]
+    compiled_loops = "autopilot/_apc" + importlib.machinery.EXTENSION_SUFFIXES[0]
     assert data == {
         "aircraft/engine/aerosonde_motor.xml",
         "aircraft/engine/aerosonde_prop.xml",
         "aircraft/models/aerosonde/aerosonde.xml",
         "aircraft/models/aerosonde/autopilot.yaml",
         compiled,
+        compiled_loops,
         "aircraft/models/aerosonde_elevon/aerosonde_elevon.xml",
         "aircraft/models/aerosonde_elevon/autopilot.yaml",
         "aircraft/models/J3Cub/autopilot.yaml",  # bundled JSBSim airframes: their profiles
@@ -60,6 +62,8 @@ def test_wheel_installs_and_flies_without_the_source_tree(tmp_path):
         "import aircraft, autopilot.profile as ap, tracker\n"
         "from tracker.navigation import _ekfc\n"
         f"assert _ekfc.__file__.startswith({str(target)!r}), _ekfc.__file__\n"
+        "from autopilot import _apc\n"
+        f"assert _apc.__file__.startswith({str(target)!r}), _apc.__file__\n"
         "from aircraft.jsbsim_plant import JSBSimPlant\n"
         "from aircraft.trim import trim\n"
         f"assert aircraft.__file__.startswith({str(target)!r}), aircraft.__file__\n"
