@@ -33,4 +33,4 @@ format: $(STAMP)
 	$(BIN)/ruff check --fix .
 
 clean:
-	rm -rf $(VENV) runs build *.egg-info tracker/navigation/*.so
+	rm -rf $(VENV) runs build *.egg-info tracker/navigation/*.so autopilot/*.so
