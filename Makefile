@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 
 .PHONY: demo test test-fast lint docs format clean
 
-$(STAMP): pyproject.toml setup.py tracker/navigation/_ekfc.c
+$(STAMP): pyproject.toml setup.py tracker/navigation/_ekfc.c autopilot/_apc.c
 	test -d $(VENV) || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e ".[dev,docs]"
@@ -38,4 +38,4 @@ format: $(STAMP)
 	$(BIN)/ruff check --fix .
 
 clean:
-	rm -rf $(VENV) runs build *.egg-info tracker/navigation/*.so docs/reference/_generated
+	rm -rf $(VENV) runs build *.egg-info tracker/navigation/*.so autopilot/*.so docs/reference/_generated

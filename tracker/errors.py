@@ -59,3 +59,11 @@ def did_you_mean(word: str, known: Iterable[str], *, cutoff: float = 0.6) -> str
     when none is close (or X is ``word`` itself)."""
     near = closest(word, known, cutoff=cutoff)
     return f" (did you mean {near}?)" if near is not None and near != word else ""
+
+
+def one_line(text: str) -> str:
+    """``text`` with every unprintable character (a newline, a control byte) escaped: a
+    message that echoes a user's key or file name stays on one line."""
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)

@@ -34,8 +34,7 @@ from tracker.cli.run import add_run
 from tracker.cli.schema import add_schema
 from tracker.cli.stdout import StdoutError, guarded_stdout
 from tracker.cli.tune import add_tune
-from tracker.config import one_line
-from tracker.errors import ExitStatus, UserError
+from tracker.errors import ExitStatus, UserError, one_line
 from tracker.flight.signals import exit_code
 
 EXIT_FAILED = ExitStatus.FAILED  # a fault that is not bad input: stdout could not take the output

@@ -173,12 +173,14 @@ def _write_outputs(summary: RunSummary, f: _Flight, out: Path, fig, draw) -> Non
         f.unwritten.append(f"summary.json ({exc.strerror})")
     if fig is None:
         return
-    if f.fault == "output folder" or not os.access(out, os.W_OK | os.X_OK):
+    if not fig.sent and (f.fault == "output folder" or not os.access(out, os.W_OK | os.X_OK)):
         fig.close()
         f.unwritten.append("fig5.png")
     else:
-        try:
-            draw()
+        try:  # a figure handed over after the flight was drawn meanwhile: its own verdict
+            if not fig.sent:
+                draw()
+            fig.finish()
         except RuntimeError as exc:  # e.g. a full disk: the record is missing (exit 1)
             f.unwritten.append(f"fig5.png ({exc})")
 
@@ -208,11 +210,12 @@ def _summary(scn, b, f, a, cols, wall0: float, setup_s: float) -> RunSummary:
 
 
 def _draw(fig: Fig5Process, scn: Scenario, b: Built, cols: dict[str, np.ndarray], out: Path):
+    """Hand the columns to the figure's process (``fig.finish`` waits for it)."""
     if not cols["t_s"].size:
         fig.close()
         return
     title = f"{scn.name}: k_x = {b.design.kx:.3g}, k_y = {b.design.ky:.3g}, seed {scn.seed}"
-    fig.draw(cols, out / "fig5.png", title)  # RuntimeError if it was not drawn
+    fig.send(cols, out / "fig5.png", title)
 
 
 def run_scenario(
@@ -260,6 +263,8 @@ def _run(
             trap.disarm()  # the flight is over: a signal now waits for the files
             bar.close()
             cols = f.rec.arrays()
+            if fig is not None and f.fault is None and os.access(out, os.W_OK | os.X_OK):
+                _draw(fig, scn, b, cols, out)  # drawn on another core while the flight is judged
             a = _judge(b, scn, f, cols)
         summary = _summary(scn, b, f, a, cols, wall0, setup_s)
         if out is not None:

@@ -15,6 +15,8 @@ index is the position in ``TOPICS``. Kinds (payload doubles are little-endian fl
   POSE       x, y, z, phi, theta, psi in frame "ned": a foxglove.PoseInFrame
   TRANSFORM  the same six: a foxglove.FrameTransform "ned" -> "aircraft"
   METADATA   a JSON object {"name": str, "data": {str: str}} (topic and time unused)
+  POSE_TF    the same six: the PoseInFrame on the frame's topic, then the FrameTransform on
+             /tf at the same time (one frame and one quaternion for the two messages)
 Usage: ``python -m tracker.log.sink OUT.mcap``: writes READY on stdout once set up, exits 0
 once the file is finalised, or EXIT_UNWRITTEN (the reason on stdout, no traceback) if the file
 system refused it.
@@ -42,7 +44,7 @@ from tracker.log.wire import PoseEncoder, TransformEncoder, doubles_encoder
 from tracker.peak_rss import report_at_exit
 
 FRAME = struct.Struct("<BHQI")
-KIND_PROTOBUF, KIND_DOUBLES, KIND_POSE, KIND_TRANSFORM, KIND_METADATA = range(5)
+KIND_PROTOBUF, KIND_DOUBLES, KIND_POSE, KIND_TRANSFORM, KIND_METADATA, KIND_POSE_TF = range(6)
 POSE_DOUBLES = 6  # x, y, z, phi, theta, psi: the payload of POSE and TRANSFORM frames
 _POSE = struct.Struct(f"<{POSE_DOUBLES}d")
 READY = b"R"
@@ -61,6 +63,7 @@ TOPICS: dict[str, type] = {
     "/reference/path": SceneUpdate,  # once at t = 0: the planned path (tracker.log.path_record)
 }
 TOPIC_INDEX = {topic: i for i, topic in enumerate(TOPICS)}
+_TF = TOPIC_INDEX["/tf"]
 
 
 def frame(kind: int, topic_index: int, t_ns: int, payload: bytes) -> bytes:
@@ -97,6 +100,62 @@ class _Encoders:
             return self._tf(t_ns, (x, y, z), q)
         raise ValueError(f"unknown frame kind {kind}")
 
+    def pose_and_transform(self, t_ns: int, payload: bytes) -> tuple[bytes, bytes]:
+        """A POSE_TF frame's two messages: the PoseInFrame and the FrameTransform."""
+        x, y, z, phi, theta, psi = _POSE.unpack(payload)
+        q = quat_from_euler(phi, theta, psi)
+        return self._pose(t_ns, (x, y, z), q), self._tf(t_ns, (x, y, z), q)
+
+
+_MESSAGE_HEAD = struct.Struct("<BQHIQQ")  # opcode, record length, channel, sequence, 2 times
+_OP_MESSAGE = 0x05
+
+
+def message_adder(w) -> Callable[[int, int, bytes], None]:
+    """``add(channel_id, t_ns, data)``: what ``Writer.add_message(channel_id, t_ns, data,
+    t_ns)`` does (the statistics, the chunk's message index, the Message record, the chunk
+    closed past its size), in one function with one ``struct.pack`` per message instead of
+    the library's record builder (a Message record there costs ~10 us, more than everything
+    else a message costs here). The bytes written are the library's, byte for byte
+    (``tests/unit/test_log`` compares the files). A library whose writer is not laid out as
+    expected gets its own ``add_message``."""
+    try:
+        stats = w._Writer__statistics
+        chunk_size = w._Writer__chunk_size
+        finalize = w._Writer__finalize_chunk
+        w._Writer__chunk_builder.record_writer._buffer.write  # noqa: B018  (the layout check)
+        from mcap.records import MessageIndex
+    except (AttributeError, ImportError):
+        return lambda channel_id, t_ns, data: w.add_message(channel_id, t_ns, data, t_ns)
+    counts = stats.channel_message_counts
+    pack = _MESSAGE_HEAD.pack
+
+    def add(channel_id: int, t_ns: int, data: bytes) -> None:
+        if stats.message_count == 0 or t_ns < stats.message_start_time:
+            stats.message_start_time = t_ns
+        if t_ns > stats.message_end_time:
+            stats.message_end_time = t_ns
+        counts[channel_id] += 1
+        stats.message_count += 1
+        cb = w._Writer__chunk_builder  # a new one's buffer after every chunk
+        if cb.num_messages == 0 or t_ns < cb.message_start_time:
+            cb.message_start_time = t_ns
+        if t_ns > cb.message_end_time:
+            cb.message_end_time = t_ns
+        buf = cb.record_writer._buffer
+        index = cb.message_indices.get(channel_id)
+        if not index:
+            index = cb.message_indices[channel_id] = MessageIndex(channel_id=channel_id, records=[])
+        offset = buf.tell()
+        index.records.append((t_ns, offset))
+        cb.num_messages += 1
+        buf.write(pack(_OP_MESSAGE, 22 + len(data), channel_id, 0, t_ns, t_ns))
+        buf.write(data)
+        if offset + 31 + len(data) > chunk_size:
+            finalize()
+
+    return add
+
 
 def _opened(out: str | BinaryIO):
     """A file opened for writing (closed after), or the caller's stream (left open)."""
@@ -129,7 +188,7 @@ def sink(
             )
         if ready is not None:
             ready()
-        add, encode, read = w.add_message, encoders.encode, stream.read
+        add, encode, read = message_adder(w), encoders.encode, stream.read
         unpack, size = FRAME.unpack, FRAME.size
         try:
             while len(head := read(size)) == size:
@@ -140,8 +199,13 @@ def sink(
                 if kind == KIND_METADATA:
                     meta = json.loads(payload)
                     w.add_metadata(meta["name"], meta["data"])
+                elif kind == KIND_POSE_TF:
+                    pose, tf = encoders.pose_and_transform(t_ns, payload)
+                    add(channels[index], t_ns, pose)
+                    add(channels[_TF], t_ns, tf)
+                    n += 2
                 else:
-                    add(channels[index], t_ns, encode(kind, index, t_ns, payload), t_ns)
+                    add(channels[index], t_ns, encode(kind, index, t_ns, payload))
                     n += 1
         finally:
             w.finish()

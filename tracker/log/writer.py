@@ -36,8 +36,8 @@ from tracker.log.sink import (
     KIND_DOUBLES,
     KIND_METADATA,
     KIND_POSE,
+    KIND_POSE_TF,
     KIND_PROTOBUF,
-    KIND_TRANSFORM,
     POSE_DOUBLES,
     READY,
     TOPIC_INDEX,
@@ -53,7 +53,7 @@ from tracker.messages import (
 )
 from tracker.navigation.wind import true_wind_ne
 from tracker.sim.loop import Observer
-from tracker.subproc import spawn_module, write_all
+from tracker.subproc import spawn_module, widen_pipe, write_all
 from tracker.units import NS_PER_S
 
 FLUSH_BYTES = 16 * 1024  # frames go to the writer process in pieces this size (~2.5 sim s)
@@ -105,6 +105,9 @@ def _doubles_frame(n: int):
     return pack
 
 
+PIPE_BYTES = 1 << 20  # the pipe to the writer: ~140 simulated s of log at the default rates
+
+
 def _finite(v: float) -> float:
     return v if math.isfinite(v) else 0.0
 
@@ -154,6 +157,7 @@ class McapLogger(Observer):
         """Start the writer process (``tracker.log.memory`` keeps the log in memory instead)."""
         self._proc = spawn_module("tracker.log.sink", str(self.path), stdout=subprocess.PIPE)
         self._pipe = self._proc.stdin
+        widen_pipe(self._pipe, PIPE_BYTES)  # a busy machine schedules the writer late
 
     def wait_ready(self) -> None:
         """Block until the writer process is set up (it starts in the background: a run does
@@ -277,10 +281,10 @@ class McapLogger(Observer):
                     surfaces.pitch_cmd_rad if surfaces else math.nan,
                 )
             )
-        if pose_due:
+        if pose_due:  # /aircraft/pose and /tf from one frame (the writer makes both)
             pose = (st.x_m, st.y_m, -st.altitude_m, _finite(st.phi_rad), _finite(st.theta_rad))
-            self._put(self._pose_frame(KIND_POSE, self._i_pose, t_ns, *pose, st.psi_rad))
-            self._put(self._pose_frame(KIND_TRANSFORM, self._i_tf, t_ns, *pose, st.psi_rad))
+            self.messages += 1  # and one more in _put
+            self._put(self._pose_frame(KIND_POSE_TF, self._i_pose, t_ns, *pose, st.psi_rad))
 
     def close(self) -> None:
         """Hand over what is buffered and wait until the writer has finalised the file (summary,
