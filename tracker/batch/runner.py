@@ -57,8 +57,10 @@ class Job:
     keep_log: str  # none | failed | all (``plan`` turns first into all for run 0, else failed)
 
 
-def run_one(job: Job) -> dict:
-    """Fly one run (in a worker). Never raises: failures come back as a status."""
+def run_one(job: Job, features=None) -> dict:
+    """Fly one run (in a worker). Never raises: failures come back as a status.
+    ``features(scn, result)``, a module-level function (sent to the workers), adds its dict
+    to the row's metrics (``design-map``'s limit-cycle evidence)."""
     from tracker.batch.montecarlo import overrides_for
     from tracker.flight.run import run_scenario
     from tracker.sim.scenario import load_scenario
@@ -85,6 +87,8 @@ def run_one(job: Job) -> dict:
         out = Path(job.log_dir) if job.log_dir else None
         res = run_scenario(scn, out, progress=False, figure=False, force=True, keep_samples=True)
         _fill(row, job, scn, res, out)
+        if features is not None and row["metrics"] is not None:
+            row["metrics"].update(features(scn, res))
         fault = res.fault
     except Exception as exc:  # noqa: BLE001  (a failing run must not stop the batch)
         row.update(status="failed", reason=f"{type(exc).__name__}: {exc}".splitlines()[0])
@@ -234,9 +238,9 @@ def run_batch(
             client.close()
 
 
-def execute(p: Plan, *, jobs: int = 1, client=None, progress: bool = True) -> dict:
+def execute(p: Plan, *, jobs: int = 1, client=None, progress: bool = True, run=run_one) -> dict:
     """Fly the runs of ``p`` that have no row yet (or only an infrastructure failure), the
-    folder locked against any other batch."""
+    folder locked against any other batch. ``run(job) -> row``: ``run_one`` or a partial."""
     make_out_dir(p.out, "--out")
     with FolderLock(p.out):
         db = Results(p.out / "results.sqlite")
@@ -269,11 +273,11 @@ def execute(p: Plan, *, jobs: int = 1, client=None, progress: bool = True) -> di
             if client is not None:
                 from tracker.batch.cluster import run_dask
 
-                run_dask(client, todo, run_one, record, died)
+                run_dask(client, todo, run, record, died)
             elif todo:
                 from tracker.batch.pool import Pool
 
-                Pool(min(jobs, len(todo)), run_one).run(todo, record, died)
+                Pool(min(jobs, len(todo)), run).run(todo, record, died)
         finally:
             if bar is not None:
                 bar.close()

@@ -110,11 +110,8 @@ def _cmd_report(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_batch(sub: argparse._SubParsersAction) -> None:
-    p = one_line_errors(sub.add_parser("batch", help="Monte-Carlo batch of a scenario (resumable)"))
-    p.add_argument("scenario")
-    p.add_argument("--runs", type=int, help="number of runs (default: montecarlo.runs)")
-    p.add_argument("--seed", type=int, help="root seed (default: the scenario's)")
+def add_workers_arguments(p: argparse.ArgumentParser) -> None:
+    """``--jobs`` (local processes) or ``--scheduler`` (a Dask cluster) with its TLS files."""
     g = p.add_mutually_exclusive_group()
     g.add_argument("--jobs", type=int, help="local worker processes (default: cores)")
     g.add_argument(
@@ -128,6 +125,14 @@ def add_batch(sub: argparse._SubParsersAction) -> None:
         ("--tls-key", "this client's private key"),
     ):
         p.add_argument(flag, metavar="PEM", help=f"with --scheduler tls://...: {what}")
+
+
+def add_batch(sub: argparse._SubParsersAction) -> None:
+    p = one_line_errors(sub.add_parser("batch", help="Monte-Carlo batch of a scenario (resumable)"))
+    p.add_argument("scenario")
+    p.add_argument("--runs", type=int, help="number of runs (default: montecarlo.runs)")
+    p.add_argument("--seed", type=int, help="root seed (default: the scenario's)")
+    add_workers_arguments(p)
     p.add_argument("--out", help="batch directory (default: runs/batch_<scenario>)")
     p.add_argument(
         "--logs",

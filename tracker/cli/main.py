@@ -28,6 +28,7 @@ from tracker.cli.args import (
 )
 from tracker.cli.batch import add_batch
 from tracker.cli.compare import add_compare
+from tracker.cli.design_map import add_design_map
 from tracker.cli.identify import add_identify
 from tracker.cli.replay import add_replay
 from tracker.cli.run import add_run
@@ -156,6 +157,7 @@ ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
     add_replay,
     add_batch,
     add_compare,
+    add_design_map,
     _add_bench,
 ]
 
