@@ -78,7 +78,20 @@ def _design_text(args: argparse.Namespace) -> str:
         bank_limit_rad=None if args.bank_limit_deg is None else math.radians(args.bank_limit_deg),
         wind_mps=args.wind_mps,
     )
-    return json.dumps(d.as_dict(), indent=2) if args.json else design_table(d)
+    if args.json:
+        out = d.as_dict()
+        if args.aircraft:
+            from tracker.batch.design_map_shipped import shipped_path
+
+            p = shipped_path(args.aircraft)
+            out["measured_map"] = json.loads(p.read_text()) if p.is_file() else None
+        return json.dumps(out, indent=2)
+    text = design_table(d)
+    if args.aircraft:
+        from tracker.batch.design_map_shipped import shipped_lines
+
+        text += "\n\n" + "\n".join(shipped_lines(args.aircraft))
+    return text
 
 
 def _add_design(sub: argparse._SubParsersAction) -> None:
@@ -135,8 +148,23 @@ def _add_design(sub: argparse._SubParsersAction) -> None:
         default=0.0,
         help="steady wind speed |W|, m/s",
     )
+    p.add_argument(
+        "--aircraft",
+        type=_known_airframe,
+        help="an airframe whose shipped design map (measured boundaries) to print beside",
+    )
     p.add_argument("--json", action="store_true", help="print a JSON object")
     p.set_defaults(func=_cmd_design)
+
+
+def _known_airframe(name: str) -> str:
+    """An airframe with a folder of its own data here (ours, or a profiled bundled one)."""
+    from aircraft import MODELS_DIR
+
+    known = sorted(p.name for p in MODELS_DIR.iterdir() if p.is_dir())
+    if name not in known:
+        raise UsageError(f"--aircraft: no data for {name!r} here (known: {', '.join(known)})")
+    return name
 
 
 def _add_bench(sub: argparse._SubParsersAction) -> None:
