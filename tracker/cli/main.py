@@ -148,6 +148,10 @@ def _add_design(sub: argparse._SubParsersAction) -> None:
         default=0.0,
         help="steady wind speed |W|, m/s",
     )
+    _add_design_outputs(p)
+
+
+def _add_design_outputs(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--aircraft",
         type=_known_airframe,
