@@ -128,15 +128,8 @@ def _compare_laws(path: Path) -> list[str]:
     return laws
 
 
-def add_batch(sub: argparse._SubParsersAction) -> None:
-    p = one_line_errors(sub.add_parser("batch", help="Monte-Carlo batch of a scenario (resumable)"))
-    p.add_argument("scenario", help="scenario YAML file, with its montecarlo section (required)")
-    p.add_argument(
-        "--runs", type=int, help="number of runs (default: the scenario's montecarlo.runs)"
-    )
-    p.add_argument(
-        "--seed", type=int, help="root seed of the dispersions (default: the scenario's seed)"
-    )
+def add_workers_arguments(p: argparse.ArgumentParser) -> None:
+    """``--jobs`` (local processes) or ``--scheduler`` (a Dask cluster) with its TLS files."""
     g = p.add_mutually_exclusive_group()
     g.add_argument("--jobs", type=int, help="local worker processes (default: one per core)")
     g.add_argument(
@@ -153,6 +146,18 @@ def add_batch(sub: argparse._SubParsersAction) -> None:
         p.add_argument(
             flag, metavar="PEM", help=f"with --scheduler tls://...: {what} (default: none)"
         )
+
+
+def add_batch(sub: argparse._SubParsersAction) -> None:
+    p = one_line_errors(sub.add_parser("batch", help="Monte-Carlo batch of a scenario (resumable)"))
+    p.add_argument("scenario", help="scenario YAML file, with its montecarlo section (required)")
+    p.add_argument(
+        "--runs", type=int, help="number of runs (default: the scenario's montecarlo.runs)"
+    )
+    p.add_argument(
+        "--seed", type=int, help="root seed of the dispersions (default: the scenario's seed)"
+    )
+    add_workers_arguments(p)
     p.add_argument("--out", help="batch folder (default: runs/batch_<scenario file stem>)")
     p.add_argument(
         "--logs",

@@ -27,6 +27,7 @@ from tracker.cli.args import (
 )
 from tracker.cli.batch import add_batch
 from tracker.cli.compare import add_compare
+from tracker.cli.design_map import add_design_map
 from tracker.cli.identify import add_identify
 from tracker.cli.recover import add_recover
 from tracker.cli.replay import add_replay
@@ -34,7 +35,7 @@ from tracker.cli.run import add_run
 from tracker.cli.schema import add_schema
 from tracker.cli.stdout import StdoutError, guarded_stdout
 from tracker.cli.tune import add_tune
-from tracker.errors import ExitStatus, UserError, one_line
+from tracker.errors import ExitStatus, UserError, did_you_mean, one_line
 from tracker.flight.signals import exit_code
 
 EXIT_FAILED = ExitStatus.FAILED  # a fault that is not bad input: stdout could not take the output
@@ -80,7 +81,20 @@ def _design_text(args: argparse.Namespace) -> str:
         wind_mps=args.wind_mps,
         gust_sigma_mps=args.gust_sigma_mps,
     )
-    return json.dumps(d.as_dict(), indent=2) if args.json else design_table(d)
+    if args.json:
+        out = d.as_dict()
+        if args.aircraft:
+            from tracker.batch.design_map_shipped import shipped_path
+
+            p = shipped_path(args.aircraft)
+            out["measured_map"] = json.loads(p.read_text()) if p.is_file() else None
+        return json.dumps(out, indent=2)
+    text = design_table(d)
+    if args.aircraft:
+        from tracker.batch.design_map_shipped import shipped_lines
+
+        text += "\n\n" + "\n".join(shipped_lines(args.aircraft))
+    return text
 
 
 def _add_design(sub: argparse._SubParsersAction) -> None:
@@ -121,8 +135,27 @@ def _add_design(sub: argparse._SubParsersAction) -> None:
         help="the reference's largest |omega_r|, rad/s (default: 0, straight)",
     )
     _add_design_rules(p)
+    p.add_argument(
+        "--aircraft",
+        type=_known_airframe,
+        help="an airframe whose shipped design map (the measured boundaries) to print beside "
+        "the bounds (default: none)",
+    )
     p.add_argument("--json", action="store_true", help="print a JSON object (default: a table)")
     p.set_defaults(func=_cmd_design)
+
+
+def _known_airframe(name: str) -> str:
+    """An airframe with a folder of its own data here (ours, or a profiled bundled one)."""
+    from aircraft import MODELS_DIR
+
+    known = sorted(p.name for p in MODELS_DIR.iterdir() if p.is_dir())
+    if name not in known:
+        raise UsageError(
+            f"--aircraft: no data for {name!r} here{did_you_mean(name, known)} "
+            f"(known: {', '.join(known)})"
+        )
+    return name
 
 
 def _add_design_rules(p: argparse.ArgumentParser) -> None:
@@ -191,6 +224,7 @@ ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
     add_recover,
     add_batch,
     add_compare,
+    add_design_map,
     _add_bench,
     add_schema,
 ]
