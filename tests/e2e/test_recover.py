@@ -122,6 +122,9 @@ def test_recover_refuses_bad_paths_with_one_line(capsys, tmp_path, run_log):
         assert_bad_input(cli_here(capsys, "recover", *args), *names)
     assert exists.read_text() == "keep me"
     assert not (tmp_path / "b.mcap").exists() and not (tmp_path / ".b.mcap.tmp").exists()
+    forced = cli_here(capsys, "recover", run_log, "-o", exists, "--force")
+    assert forced.rc == 0, forced.err  # --force: the same target replaced by the copy
+    assert _messages(exists) == _messages(run_log)
 
 
 def test_a_flight_whose_writer_is_killed_names_the_command_that_recovers_its_log(tmp_path):
