@@ -81,6 +81,11 @@ CHANGES = {  # a change of each kind key away from its default
     "autopilot": {"autopilot": "jsbsim"},
     "origin": {"origin": {"lat_deg": 10.0, "lon_deg": 10.0}},
     "kinematic": {"kinematic": {"order": 2}},
+    "profile_check": {"profile_check": False},
+    "turbulence.gust": {
+        "turbulence.gust": {"start_s": 10.0, "rise_s": 1.0, "decay_s": 1.0, "east_mps": 5.0}
+    },
+    "wind.shear": {"wind.shear": {}},
 }
 
 

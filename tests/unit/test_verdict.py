@@ -12,6 +12,7 @@ import pytest
 from tracker.laws.design import design_gains
 from tracker.laws.feasibility import G_MPS2, ReferenceDemand, reference_demand
 from tracker.reference.generator import Segment
+from tracker.reference.mission import segments_mission
 from tracker.sim.metrics import Recorder, analyse
 from tracker.sim.verdict import (
     CONVERGED,
@@ -105,7 +106,8 @@ def test_the_path_verdict_judges_the_path_error_with_the_same_rules():
     )
     d = np.hypot(cols["x_r_m"] - cols["x_m"], cols["y_r_m"] - cols["y_m"])
     cols["x_e_true_m"], cols["y_e_true_m"] = d, np.zeros(t.size)
-    a = analyse(cols, 50.0, converge_radius_m=R_C, lost_radius_m=R_L)
+    circle = segments_mission((0.0, 0.0, 0.0), [Segment(300.0, 25.0, 0.05)], 310.0)
+    a = analyse(cols, 50.0, converge_radius_m=R_C, lost_radius_m=R_L, mission=circle)
     assert a.tracking.verdict == LOST and a.tracking.lost_by == "growth" and d[-1] > 5 * R_C
     assert a.path.verdict == CONVERGED and a.metrics.path_tracking == CONVERGED
     assert "path error" in a.path.reason

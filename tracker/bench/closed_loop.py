@@ -29,7 +29,7 @@ from pathlib import Path
 
 from aircraft import DEFAULT_AIRCRAFT
 from tracker import peak_rss
-from tracker.bench import EXTRA, bounded, end_to_end, nav_cost, path_cost
+from tracker.bench import EXTRA, bounded, end_to_end, nav_cost
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIO = ROOT / "scenarios" / "low2010_auto.yaml"
@@ -171,7 +171,7 @@ def bench(seconds: float = 500.0, repeats: int = 7, long_run: bool = False) -> d
         "loop_mcap_ekf_steps_per_s": max(c_ekf),
         "ratio_c_ekf_over_a": ratio(c_ekf),
         "ratio_b_over_a_autopilot_fast": ratio(b_fast),
-        **(nav_cost.ratios(b_ekf, b, a) | path_cost.result()),
+        **(nav_cost.ratios(b_ekf, b, a) | _path_cost().result()),
         "ratio_b_over_a_paired_median": paired(b),
         "ratio_c_over_a_paired_median": paired(c),
         "mcap_bytes_per_sim_s": med(bytes_per_s),  # the same every repeat (same seed)
@@ -232,7 +232,7 @@ def print_report(res: dict) -> None:
             f"b/a, autopilot at {FAST_AUTOPILOT_HZ:g} Hz",
             f"{res['ratio_b_over_a_autopilot_fast']:.3f}",
         ),
-        *(nav_cost.rows(res) + path_cost.rows(res)),
+        *(nav_cost.rows(res) + _path_cost().rows(res)),
         ("MCAP bytes per simulated s", f"{res['mcap_bytes_per_sim_s']:,.0f}"),
         ("peak RSS (this process)", f"{res['peak_rss_mb_this_process']:.0f} MB"),
         ("process start -> first step", f"{res['start_to_first_step_s']:.2f} s"),
@@ -288,3 +288,11 @@ def run(args) -> int:
     else:
         print_report(res)
     return 0
+
+
+def _path_cost():
+    """``tracker.bench.path_cost`` (numpy and the mission geometry: imported when the bench
+    runs, not when the command line's parser is built)."""
+    from tracker.bench import path_cost
+
+    return path_cost

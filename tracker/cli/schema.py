@@ -4,7 +4,7 @@
 ``# yaml-language-server: $schema=scenario.schema.json`` gives it completion and checks
 (docs: "Editor support"). The schema is ``Scenario.model_json_schema()`` with ``tracker.law``
 written as a scenario writes it (a law's name, or ``{kind: NAME, ...its own keys}`` for every
-registered law) and the old ``noise`` section while the loader still reads it.
+registered law).
 """
 
 from __future__ import annotations
@@ -13,19 +13,13 @@ import argparse
 import json
 import sys
 
-from tracker.sim.registry import LAWS, law_entry
-from tracker.sim.scenario import Scenario
-
-try:  # the old spelling of the navigation keys, while the loader still reads it
-    from tracker.sim.sections import NoiseSpecModel
-except ImportError:  # pragma: no cover - gone with the old spelling
-    NoiseSpecModel = None
-
 DIALECT = "https://json-schema.org/draft/2020-12/schema"
 
 
 def _law_schema(defs: dict) -> dict:
     """``tracker.law``: a registered name, or a mapping of ``kind`` and that law's own keys."""
+    from tracker.sim.registry import LAWS, law_entry  # the models: when the command runs
+
     names = sorted(LAWS)
     forms = []
     for name in names:
@@ -52,16 +46,13 @@ def _law_schema(defs: dict) -> dict:
 
 def scenario_json_schema() -> dict:
     """The JSON Schema (draft 2020-12) of a scenario file as the loader reads it."""
+    from tracker.sim.scenario import Scenario  # the models: when the command runs
+
     schema = Scenario.model_json_schema(ref_template="#/$defs/{model}")
     defs = schema["$defs"]
     defs["LawSpec"] = _law_schema(defs)
     defs["TrackerSpec"]["properties"]["law"] = {"$ref": "#/$defs/LawSpec"}
     defs.pop("Frozen", None)  # only the untyped params of LawSpec pointed at it
-    if NoiseSpecModel is not None:
-        noise = NoiseSpecModel.model_json_schema(ref_template="#/$defs/{model}")
-        noise["description"] = "the old spelling of navigation's keys (gps, heading, airspeed)"
-        noise["deprecated"] = True
-        schema["properties"]["noise"] = {"anyOf": [noise, {"type": "null"}]}
     return {"$schema": DIALECT, **schema, "title": "uavtrack-sim scenario"}
 
 
