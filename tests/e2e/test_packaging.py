@@ -53,6 +53,7 @@ def test_wheel_installs_and_flies_without_the_source_tree(tmp_path):
         "aircraft/models/J3Cub/autopilot.yaml",  # bundled JSBSim airframes: their profiles
         "aircraft/models/c172x/autopilot.yaml",
         "aircraft/models/c172x/own_autopilot.yaml",
+        "tracker/py.typed",  # the package ships its annotations (PEP 561)
     }
     target = tmp_path / "site"
     _pip("install", "--no-deps", "-q", "--target", str(target), str(wheel))
@@ -67,6 +68,7 @@ def test_wheel_installs_and_flies_without_the_source_tree(tmp_path):
         "assert prof.identified is not None\n"
         "assert ap.load_profile(ap.profile_path('c172x', 'jsbsim')).identified_points\n"
         "r = trim(JSBSimPlant('aerosonde'), 25.0, 300.0)\n"
+        "assert callable(tracker.fly) and callable(tracker.batch)\n"
         "print(r.residual_max < 1e-3)\n"
     )
     run_dir = tmp_path / "elsewhere"

@@ -153,15 +153,16 @@ def within(limit: float, why: str):
     return check
 
 
-def scenario_key(key: str, *, non_negative: bool = False):
+def scenario_key(key: str, *, non_negative: bool = False, model: str = "scenario"):
     """Argparse type: a finite number within the range the scenario model gives ``key``
     (dotted, e.g. ``tracker.fc_hz``; ``tracker.sim.scenario.Scenario``), so a flag and the key
     it stands for have one limit, stated once, in the model. ``non_negative``: the lower end
-    is 0 (a magnitude of a signed key, such as a wind component). The model is read when the
-    flag is parsed, not when the parser is built (start-up stays cheap)."""
+    is 0 (a magnitude of a signed key, such as a wind component). ``model="profile"``: a key
+    of the autopilot profile (``autopilot.profile_base.ProfileBase``). The model is read when
+    the flag is parsed, not when the parser is built (start-up stays cheap)."""
 
     def check(text: str) -> float:
-        lo, lo_in, hi, hi_in = key_range(key)
+        lo, lo_in, hi, hi_in = key_range(key, model)
         if non_negative:
             lo, lo_in = 0.0, True
 
@@ -175,13 +176,17 @@ def scenario_key(key: str, *, non_negative: bool = False):
     return check
 
 
-def key_range(key: str) -> tuple[float, bool, float, bool]:
-    """(low, low included, high, high included) of scenario key ``key``: its field's bounds."""
+def key_range(key: str, model: str = "scenario") -> tuple[float, bool, float, bool]:
+    """(low, low included, high, high included) of ``key`` of the scenario (or the profile):
+    its field's bounds."""
     from annotated_types import Ge, Gt, Le, Lt
 
-    from tracker.sim.scenario import Scenario
+    if model == "profile":
+        from autopilot.profile_base import ProfileBase as root
+    else:
+        from tracker.sim.scenario import Scenario as root
 
-    info = _field(Scenario, key.split("."))
+    info = _field(root, key.split("."))
     lo, lo_in, hi, hi_in = -math.inf, False, math.inf, False
     for m in info.metadata:
         if isinstance(m, Gt | Ge):

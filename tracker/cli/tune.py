@@ -7,7 +7,7 @@ import json
 import sys
 from pathlib import Path
 
-from tracker.cli.args import ALTITUDE, positive_up_to, whole_in
+from tracker.cli.args import ALTITUDE, scenario_key, whole_in
 from tracker.errors import UserError
 from tracker.outputs import check_out_file
 
@@ -110,7 +110,7 @@ def add_tune(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument(
         "--rate-hz",
-        type=positive_up_to(1000.0, "a profile's rate_hz"),
+        type=scenario_key("rate_hz", model="profile"),
         default=20.0,
         help="the autopilot's rate, Hz (default: 20)",
     )
