@@ -206,3 +206,21 @@ def test_the_python_api_example_flies_plots_and_compares_two_laws(tmp_path):
         if line.split()[:1] in (["low2010"], ["npfg"])
     ]
     assert [r[:2] for r in rows] == [["low2010", "0"], ["npfg", "0"]]  # one row per (law, run)
+
+
+def test_a_flight_that_diverges_is_a_flight_error_holding_what_it_recorded(tmp_path, capsys):
+    """Gusts at 2.5 m above the ground (the guard's limit is 2 m): the flight ends in ground
+    contact; the API raises, the CLI prints the same flight's table and exits 1."""
+    low = {**SHORT, "altitude_m": 2.5, "turbulence": {"severity": 7, "wind_at_20ft_mps": 30}}
+    scn = ROOT / "scenarios" / "low2010_auto.yaml"
+    with pytest.raises(tracker.FlightError, match="ground contact") as caught:
+        tracker.fly(scn, overrides=low)
+    err = caught.value
+    assert err.status == "diverged" and err.exit_status == tracker.ExitStatus.FAILED
+    t = err.flight.topic("/tracker")["t_s"]
+    assert err.flight.status == "diverged" and 0 < t[-1] < SHORT["duration_s"]
+    sets = ["altitude_m=2.5", "turbulence.severity=7", "turbulence.wind_at_20ft_mps=30"]
+    sets += [f"{k}={v}" for k, v in SHORT.items()]
+    rc = main(["run", str(scn), "--out", str(tmp_path / "d"), "--quiet", "--set", *sets])
+    assert rc == tracker.ExitStatus.FAILED
+    assert tracker.read_log(tmp_path / "d").status == "diverged"
