@@ -17,9 +17,10 @@ import JSBSim.
 from __future__ import annotations
 
 import types
-from typing import TYPE_CHECKING
 
 import tracker.batch as _batch_package  # its __init__ imports nothing
+
+TYPE_CHECKING = False  # typing's own costs an import; checkers know the name
 
 if TYPE_CHECKING:
     from tracker.api import (
