@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from tracker.api.flight import pandas_module
-from tracker.api.scenarios import Overrides, ScenarioSource
+from tracker.api.scenarios import Overrides, ScenarioSource, existing_file
 from tracker.batch.compare import check_laws, registered_laws, run_compare
 from tracker.batch.report import load_rows
 from tracker.batch.runner import run_batch
@@ -29,7 +29,7 @@ def _source(scn: ScenarioSource) -> Path | Mapping:
     the resolved scenario's hash)."""
     if isinstance(scn, Scenario):
         return scn.model_dump(mode="json")
-    return scn if isinstance(scn, Mapping) else Path(scn)
+    return scn if isinstance(scn, Mapping) else existing_file(scn)
 
 
 def _pairs(overrides: Overrides | None) -> list[tuple[str, object]]:

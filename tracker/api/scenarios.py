@@ -33,12 +33,16 @@ def load_scenario(source: ScenarioSource, overrides: Overrides | None = None) ->
             return source
         source = source.model_dump(mode="json")
     if not isinstance(source, Mapping):
-        source = Path(source)
-        if not source.exists():
-            raise ScenarioError(
-                f"{source}: cannot read the scenario (no such file){_near_file(source)}"
-            )
+        source = existing_file(source)
     return _load(source, pairs)
+
+
+def existing_file(path: str | Path) -> Path:
+    """``path``, if it exists; ScenarioError with the nearest scenario file otherwise."""
+    path = Path(path)
+    if not path.exists():
+        raise ScenarioError(f"{path}: cannot read the scenario (no such file){_near_file(path)}")
+    return path
 
 
 def _near_file(path: Path) -> str:
