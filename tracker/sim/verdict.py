@@ -146,7 +146,7 @@ def tracking_verdict(
     if t_conv is not None and inside >= INSIDE_FRACTION_MIN:
         reason = (
             f"{what} below {converge_radius_m:g} m for {inside:.1%} of t >= {t_settle_s:g} s "
-            f"(and from t = {t_conv:.2f} s on)"
+            f"(inside for good from t = {t_conv:.2f} s on)"
         )
         return Tracking(CONVERGED, reason, None, None, t_conv, means)
     if t_conv is not None:
