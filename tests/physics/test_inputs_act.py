@@ -34,8 +34,11 @@ Key -> the test that changes it and sees its effect (file::test):
   navigation.* (noise.* is its  tests/physics/test_navigation_keys.py (its own table)
     old spelling)
   wind.{north,east,down}_mps   test_wind (wind triangle in the log, drift, trim, kinematic form)
-  turbulence.severity,         test_wind::test_below_1000_ft_..., test_above_2000_ft_...
-    wind_at_20ft_mps
+  turbulence.severity,         test_wind::test_below_1000_ft_..., test_above_2000_ft_...;
+    wind_at_20ft_mps           test_atmosphere::test_at_300_m_the_severity_sets_sigma_u_v_w_...
+  turbulence.gust.*            test_atmosphere::test_a_discrete_gust_adds_its_1_minus_cos_...
+  wind.shear.*                 test_atmosphere::test_wind_shear_scales_the_wind_by_the_log_...
+  metrics.*                    test_verdict (radii, 95 % rule), e2e/test_wind_edges (path verdict)
   t_settle_s                   test_t_settle_is_the_start_of_the_metrics_window
   log.state_hz, log.pose_hz    test_each_rate_key_sets_the_spacing_of_its_log
   montecarlo.*                 tests/test_montecarlo_act.py (its own table)
