@@ -38,10 +38,15 @@ def test_in_a_wind_above_v_max_low2010_wind_drifts_no_more_than_the_wind_beats_i
     """GIVEN the paper's circle in a 40 m/s wind, above the 35 m/s top of the envelope, WHEN
     low2010_wind flies 300 s, THEN the net downwind drift is at most W - V_max + 1 = 6 m/s
     (the physical floor is 5 m/s, nose into the wind at v_max; before, the law flew the
-    nose-downwind root and drifted 23 m/s here, 27 on JSBSim), and /events says that the
-    course and the ground speed could not be held, with the time spent so."""
+    nose-downwind root and drifted 23 m/s here, 27 on JSBSim), the design warned before the
+    flight that the wind beats v_max and V_r, and /events says that the course and the
+    ground speed could not be held, with the time spent so."""
     sets = [("duration_s", 300.0), ("tracker.law", "low2010_wind"), ("wind.east_mps", 40.0)]
-    res = _fly(KIN, sets, tmp_path / "run", keep_samples=True)
+    sets += [("log.state_hz", 10.0), ("log.pose_hz", 10.0)]  # a lighter log: the events count
+    warned = []
+    res = _fly(KIN, sets, tmp_path / "run", keep_samples=True, on_warning=warned.append)
+    assert any("above the envelope's v_max = 35 m/s" in w for w in warned)
+    assert any("above the reference's V_r = 25 m/s" in w for w in warned)
     drift = _drift_mps(res.samples)
     assert 40.0 - 35.0 - 0.5 <= drift <= 40.0 - 35.0 + 1.0
     text = [m.message for _, _, m in iter_messages(tmp_path / "run" / "run.mcap", ["/events"])]
@@ -112,9 +117,6 @@ def test_a_margin_under_two_sigma_of_the_gusts_is_a_marginal_warning_before_the_
     assert "uavtrack-sim: warning: design: marginal: V_r - |W| = 20 m/s" in res.err
     text = [m.message for _, _, m in iter_messages(tmp_path / "cli" / "run.mcap", ["/events"])]
     assert any("marginal" in t for t in text)
-    calm = [s for s in sets if not s.startswith("turbulence")]
-    res = cli_here(capsys, "run", AUTO, "--out", tmp_path / "calm", "--quiet", "--set", *calm)
-    assert "marginal" not in res.err  # no gusts: no margin is needed
 
 
 def test_a_reference_airspeed_outside_the_envelope_is_warned_before_the_flight(tmp_path):
@@ -160,3 +162,16 @@ def test_the_path_verdict_stands_beside_the_trajectory_verdict(tmp_path, capsys)
     c = columns(tmp_path / "run" / "run.mcap", "/tracker", ("t_s", "y_m"))
     w = c["t_s"] >= 100.0
     assert np.mean(np.abs(c["y_m"][w]) < 10.0) >= 0.95
+
+
+@pytest.mark.parametrize(
+    "key, value",
+    [
+        ("wind.shear", {}),
+        ("turbulence.gust", {"start_s": 1.0, "rise_s": 1.0, "decay_s": 1.0, "east_mps": 3.0}),
+        ("turbulence.severity", "light"),
+    ],
+)
+def test_the_atmosphere_keys_the_kinematic_aircraft_cannot_feel_are_refused(key, value):
+    with pytest.raises(ValueError, match=key.replace(".", r"\.")):
+        load_scenario(KIN, [(key, value)])

@@ -143,6 +143,24 @@ def feasibility_violations(
             f"V_r + |W| = {d.v_r_max_mps:g} + {wind_mps:.3g} = {d.v_r_max_mps + wind_mps:.3g} "
             f"m/s, is above {env}{cost}"
         )
+    return out + _wind_beats(d, hi, wind_mps)
+
+
+def _wind_beats(d: ReferenceDemand, v_max_mps: float, wind_mps: float) -> list[str]:
+    """The wind faster than the aircraft (|W| > v_max) or than the reference (|W| > V_r)."""
+    out = []
+    if wind_mps > v_max_mps:
+        out.append(
+            f"the wind |W| = {wind_mps:.3g} m/s is above the envelope's v_max = {v_max_mps:g} "
+            f"m/s: no course upwind can be made good, the aircraft drifts downwind at "
+            f"{wind_mps - v_max_mps:.3g} m/s at least (low2010_wind flies that least drift)"
+        )
+    if wind_mps > d.v_r_min_mps:
+        out.append(
+            f"the wind |W| = {wind_mps:.3g} m/s is above the reference's V_r = "
+            f"{d.v_r_min_mps:g} m/s (t = {d.v_r_min_t_s:g} s): downwind the air alone outruns "
+            "the schedule, which the aircraft can keep only by heading into the wind"
+        )
     return out
 
 
