@@ -89,6 +89,12 @@ def test_the_same_command_resumes_and_json_prints_the_table_keyed_by_law(short, 
         assert [r["finished_at"] for r in rows] == before[law]  # nothing flown again
         assert table[law]["metrics"]["rms_pos_err_m"]["p50"] is not None
         assert table[law]["tracking"]["converged"] + table[law]["tracking"]["not_converged"] <= 2
+        # the path verdict beside the trajectory's, counted from each run's own metrics
+        path = [(r["metrics"] or {}).get("path_tracking") or "none" for r in rows]
+        assert table[law]["path_tracking"] == {
+            **{k: 0 for k in ("converged", "late", "not_converged", "lost")},
+            **{v: path.count(v) for v in set(path)},
+        }
 
 
 def test_an_unknown_law_is_one_line_and_exit_2_before_anything_flies(short, tmp_path, capsys):
