@@ -89,11 +89,13 @@ def print_sweep(param: str, table: list[dict]) -> None:
         return f"{d['p50']:.3g} [{d['p10']:.3g}, {d['p90']:.3g}]"
 
     print(f"sweep over {param}: p50 [p10, p90]")
-    head = ["law", param, "runs", "converged/not/lost", *TABLE_METRICS]
+    head = ["law", param, "runs", "converged/late/not/lost", *TABLE_METRICS]
     print(" | ".join(head))
     for e in table:
         t = e["tracking"]
-        verdicts = f"{t.get('converged', 0)}/{t.get('not_converged', 0)}/{t.get('lost', 0)}"
+        verdicts = "/".join(
+            str(t.get(v, 0)) for v in ("converged", "late", "not_converged", "lost")
+        )
         row = [e["law"], f"{e[param]:g}", str(e["runs"]), verdicts]
         print(" | ".join(row + [cell(e[m]) for m in TABLE_METRICS]))
 
