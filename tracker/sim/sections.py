@@ -10,11 +10,12 @@ from __future__ import annotations
 import math
 from typing import Annotated, Literal
 
-from pydantic import Field, SerializeAsAny, model_validator
+from pydantic import Field, SerializeAsAny, field_validator, model_validator
 
 from tracker.config import AIRSPEED_MAX_MPS, EnvelopeSpec, Frozen
 from tracker.reference.generator import Segment
 from tracker.sim.atmosphere import (
+    LEVELS,
     SHEAR_REF_HEIGHT_M,
     SHEAR_ROUGHNESS_M,
     level_wind_at_20ft_mps,
@@ -239,6 +240,13 @@ class TurbulenceSpec(Frozen):
     severity: Literal["light", "moderate", "severe"] | Annotated[int, Field(ge=0, le=7)] = 0
     wind_at_20ft_mps: float | None = Field(None, ge=0, le=MAX_WIND_MPS)  # None: the level's
     gust: GustSpec | None = None
+
+    @field_validator("severity", mode="before")
+    @classmethod
+    def _level(cls, v):
+        if isinstance(v, str) and v not in LEVELS:
+            raise ValueError(f"{v!r} is not a level ({', '.join(LEVELS)}) nor an index 0-7")
+        return v
 
     @model_validator(mode="after")
     def _w20(self) -> TurbulenceSpec:
