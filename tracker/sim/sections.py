@@ -244,6 +244,8 @@ class TurbulenceSpec(Frozen):
     @field_validator("severity", mode="before")
     @classmethod
     def _level(cls, v):
+        if isinstance(v, str) and v.strip().isdigit():
+            return int(v)
         if isinstance(v, str) and v not in LEVELS:
             raise ValueError(f"{v!r} is not a level ({', '.join(LEVELS)}) nor an index 0-7")
         return v
