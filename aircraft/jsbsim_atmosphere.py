@@ -11,6 +11,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from aircraft.jsbsim_load import JSBSimError
 from aircraft.jsbsim_props import GUST_FRAME_LOCAL
 
 
@@ -58,8 +59,6 @@ class Schedule:
             if self.shear is not None:
                 follow_shear(plant, self.shear)
             if not run():
-                from aircraft.jsbsim_load import JSBSimError
-
                 raise JSBSimError("JSBSim stopped the simulation")
             self.tick += 1
 

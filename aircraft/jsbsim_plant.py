@@ -31,7 +31,7 @@ import numpy as np
 
 from aircraft import DEFAULT_AIRCRAFT
 from aircraft.geo import DEFAULT_ORIGIN, EARTH_RATE_RADPS, Origin, ned_to_body
-from aircraft.jsbsim_atmosphere import Gust, Schedule, Shear
+from aircraft.jsbsim_atmosphere import Gust, Schedule, Shear, follow_shear
 from aircraft.jsbsim_engines import Engines
 from aircraft.jsbsim_load import JSBSimError, airframe_facts, load_fdm
 from aircraft.jsbsim_props import (
@@ -285,8 +285,6 @@ class JSBSimPlant:
         sch = Schedule(gust, shear)
         self._schedule = sch if sch.pending else None
         if shear is not None:
-            from aircraft.jsbsim_atmosphere import follow_shear
-
             follow_shear(self, shear)
             self.check_wind()
 
