@@ -19,6 +19,9 @@ scenario:
     `jsbsim` (the airframe's own JSBSim autopilot, its heading and altitude holds, Python
     closing only the airspeed loop; needs a `kind: jsbsim` profile: the c172x ships one).
     Refused on the kinematic aircraft
+  profile_check: >-
+    refuse a profile made for another airframe (its record: name and XML hash); false flies it
+    anyway, with a warning
   kinematic: "inner loops of the kinematic aircraft, eqs. (3)-(4)"
   kinematic.airspeed_bw_hz: "bandwidth of the kinematic aircraft's airspeed loop"
   kinematic.heading_bw_hz: "bandwidth of the kinematic aircraft's heading loop"
