@@ -91,8 +91,8 @@ class Registry(Generic[E]):
         except KeyError:
             known = sorted(self._entries)
             raise UnknownName(
-                f"unknown {self.what} {name!r}{did_you_mean(name, known)} "
-                f"(known: {', '.join(known)})"
+                f"unknown {self.what} {name!r}; known {self.what}s: {', '.join(known)}"
+                + did_you_mean(name, known)
             ) from None
 
     def __contains__(self, name: object) -> bool:

@@ -78,7 +78,7 @@ def test_a_plugin_law_installed_from_its_own_package_flies_in_compare(tmp_path):
 
 
 def test_a_misspelt_law_is_unknown_and_the_nearest_is_named():
-    with pytest.raises(ValueError, match="unknown law 'npgf'; did you mean 'npfg'"):
+    with pytest.raises(ValueError, match="unknown law 'npgf'; known laws: .*; did you mean 'npfg'"):
         LAWS.get("npgf")
 
 

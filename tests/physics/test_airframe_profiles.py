@@ -21,7 +21,6 @@ from autopilot.profile import load_profile, profile_path
 from tests.helpers.scenarios import scenario
 from tracker.messages import AutopilotCommand
 from tracker.sim.build import build
-from tracker.sim.scenario import ScenarioError
 
 pytestmark = pytest.mark.jsbsim
 
@@ -51,8 +50,8 @@ def test_an_airframe_path_flies_with_the_profile_beside_it(tmp_path):
         "trajectory": {"segments": [{"duration_s": 10, "v_r_mps": 33.0}]},
     }
     # WHEN there is none THEN the scenario is refused naming the path it looked at
-    with pytest.raises(ScenarioError, match=str(xml.parent / "autopilot.yaml")):
-        build(scenario(base))
+    with pytest.raises(ValueError, match=str(xml.parent / "autopilot.yaml")):  # at load
+        scenario(base)
     # WHEN the profile is there THEN it builds with that profile's bandwidths
     shutil.copy(profile_path("J3Cub"), xml.parent / "autopilot.yaml")
     b = build(scenario(base))

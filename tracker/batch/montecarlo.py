@@ -103,7 +103,7 @@ def grid_cell(sources: dict, index: int) -> dict:
     axes = [
         (name, d.values)
         for name in GRID_ORDER
-        if getattr(d := sources.get(name), "dist", None) == "grid"
+        if (d := sources.get(name)) is not None and d.dist == "grid"
     ]
     cell = index % math.prod(len(v) for _, v in axes) if axes else 0
     out = {}

@@ -13,6 +13,7 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from tracker.config import Frozen
+from tracker.sim.registry import law_entry
 
 
 class Fixed(Frozen):
@@ -78,8 +79,6 @@ class LawDisp(Frozen):
 
     @model_validator(mode="after")
     def _known(self) -> LawDisp:
-        from tracker.sim.registry import law_entry
-
         for name in self.values:
             law_entry(name)  # ValueError naming the known laws
         return self
