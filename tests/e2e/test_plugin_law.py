@@ -10,6 +10,7 @@ installs the plug-in alone (``--no-deps``): the only download is its build backe
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import sqlite3
 import subprocess
@@ -119,3 +120,24 @@ def test_a_bad_plugin_is_one_line_naming_its_distribution(
     with pytest.raises(PluginError, match=f"plug-in {name}: entry point .*{message}") as err:
         reg.get("low2010")
     assert "\n" not in str(err.value)
+
+
+def test_a_broken_plugin_stops_the_command_with_one_line_and_exit_2(tmp_path):
+    _distribution(
+        tmp_path, "broken", "uavtrack_sim.laws", "broken = broken_mod:ENTRY", "import nowhere\n"
+    )
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp_path), str(ROOT)])}
+    argv = [
+        sys.executable,
+        "-m",
+        "tracker.cli",
+        "run",
+        str(KINEMATIC),
+        "--out",
+        str(tmp_path / "r"),
+    ]
+    run = subprocess.run(argv, capture_output=True, text=True, env=env, cwd=tmp_path)
+    assert run.returncode == 2, run.stderr
+    (line,) = run.stderr.strip().splitlines()
+    assert "plug-in broken: entry point 'broken' in uavtrack_sim.laws failed to load" in line
+    assert "ModuleNotFoundError" in line and not (tmp_path / "r").exists()
