@@ -64,6 +64,7 @@ class Registry(Generic[E]):
         self._entries: dict[str, E] = {}
         self._origin: dict[str, str] = {}  # name -> who registered it
         self._plugins_loaded = group is None
+        self._failure: PluginError | None = None
 
     def register(self, entry: E, origin: str = "uavtrack-sim") -> E:
         """Add ``entry`` under its ``name``; ValueError if the name is taken."""
@@ -117,12 +118,20 @@ class Registry(Generic[E]):
         return self._origin[name]
 
     def _load_plugins(self) -> None:
-        """Load the group's entry points, once, on first use."""
+        """Load the group's entry points, once, on first use; a plug-in that failed is
+        reported again at every later lookup (the registry is not silently without it)."""
+        if self._failure is not None:
+            raise self._failure
         if self._plugins_loaded:
             return
-        self._plugins_loaded = True  # a failing plug-in is reported once, not on every lookup
+        self._plugins_loaded = True
         for ep in sorted(entry_points(group=self.group), key=lambda e: e.name):
-            self.register(self._load(ep), _dist(ep))
+            try:
+                entry = self._load(ep)
+            except PluginError as exc:
+                self._failure = exc
+                raise
+            self.register(entry, _dist(ep))
 
     def _load(self, ep: EntryPoint) -> E:
         where = f"plug-in {_dist(ep)}: entry point {ep.name!r} in {self.group}"

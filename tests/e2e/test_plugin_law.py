@@ -120,6 +120,8 @@ def test_a_bad_plugin_is_one_line_naming_its_distribution(
     with pytest.raises(PluginError, match=f"plug-in {name}: entry point .*{message}") as err:
         reg.get("low2010")
     assert "\n" not in str(err.value)
+    with pytest.raises(PluginError):  # and at every later lookup: never silently without it
+        reg.get("low2010")
 
 
 def test_a_broken_plugin_stops_the_command_with_one_line_and_exit_2(tmp_path):

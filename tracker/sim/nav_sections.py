@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from tracker.config import Frozen
 from tracker.navigation import imu
@@ -73,6 +73,12 @@ class NavigationSpec(Frozen):
     estimator: str = "none"  # a registered estimator (tracker.sim.estimators)
     ekf: EkfSpec = EkfSpec()
 
+    @field_validator("estimator")
+    @classmethod
+    def _known(cls, v: str) -> str:
+        estimator_entry(v)  # UnknownName (a ValueError) naming the known estimators
+        return v
+
     @model_validator(mode="after")
     def _acts(self) -> NavigationSpec:
         """A key that cannot act is refused (defaults pass)."""
@@ -80,7 +86,7 @@ class NavigationSpec(Frozen):
             for key, default in (("tau_s", GAUSS_MARKOV_TAU_S), ("sigma_white_m", 0.0)):
                 if getattr(self.gps, key) != default:
                     raise ValueError(f"gps.{key}: acts only with gps.model gauss_markov")
-        entry = estimator_entry(self.estimator)  # UnknownName naming the known estimators
+        entry = estimator_entry(self.estimator)
         for key in SECTIONS:
             section = getattr(self, key)  # the section of that name
             if key not in entry.sections and section != type(section)():
