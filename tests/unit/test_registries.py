@@ -10,7 +10,6 @@ import pytest
 
 from aircraft.kinematic import KinematicAircraft
 from tests.helpers.scenarios import KINEMATIC, samples, scenario
-from tracker.laws.low2010_wind import Low2010Wind
 from tracker.messages import AircraftState, NavEstimate
 from tracker.sim.build import build
 from tracker.sim.estimators import ESTIMATORS, EstimatorEntry
@@ -100,7 +99,7 @@ def test_the_law_entries_declare_bank_proposition_2_and_the_saturation_note():
     bank = {n for n in LAWS if LAWS.get(n).needs_bank}
     prop2 = {n for n in LAWS if LAWS.get(n).prop2_bound}
     assert bank == {"l1", "npfg", "kanayama"} and prop2 == {"low2010", "low2010_wind"}
-    assert LAWS.get("low2010_wind").saturation_note == Low2010Wind.saturation_note != ""
+    assert LAWS.get("low2010_wind").saturation_note.startswith("the course is held")
     assert all(LAWS.get(n).saturation_note == "" for n in LAWS if n != "low2010_wind")
 
 

@@ -196,10 +196,6 @@ class Low2010Wind:
     envelope: Envelope
     turn_rate_feedforward: bool = False
     name: str = "low2010_wind"
-    saturation_note: str = (
-        "the course is held and the ground speed along it clipped: the along-track error "
-        "absorbs what the envelope cannot give"
-    )
 
     def command(
         self, ref: ReferencePose, nav: NavEstimate, psi_cmd_prev_rad: float | None

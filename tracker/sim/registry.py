@@ -137,7 +137,8 @@ register_law(
     "eqs. (22)-(23) in the ground frame (course, ground speed) through the wind triangle with "
     "the wind estimate; the envelope holds the path first (our extension)",
     prop2_bound=True,
-    saturation_note=Low2010Wind.saturation_note,
+    saturation_note="the course is held and the ground speed along it clipped: the along-track "
+    "error absorbs what the envelope cannot give",
 )
 
 
