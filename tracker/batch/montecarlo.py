@@ -12,6 +12,7 @@ import re
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from aircraft import DEFAULT_AIRCRAFT, MODELS_DIR
 from tracker.sim.dispersions import Grid, MonteCarloSpec
@@ -212,8 +213,6 @@ def scaled_airframe(
 def scaled_profile(base: dict, aircraft: str, factor: float, work: Path, write: bool = True):
     """The autopilot profile with every PID gain scaled, written into ``work``; without
     ``write``, the profile itself (its gains checked)."""
-    import yaml
-
     src = Path(base["profile"]) if base.get("profile") else MODELS_DIR / aircraft / "autopilot.yaml"
     try:
         raw = yaml.safe_load(src.read_text())

@@ -14,6 +14,7 @@ on workers or engine.
 from __future__ import annotations
 
 import hashlib
+import os
 import shutil
 import time
 from collections import Counter
@@ -21,13 +22,24 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import yaml
+from tqdm import tqdm
 
+from tracker.batch.cluster import connect, quiet_logs, run_dask
 from tracker.batch.lock import FolderLock
+from tracker.batch.montecarlo import draw_params, overrides_for
+from tracker.batch.pool import Pool
 from tracker.batch.results import INFRA, Results, failure_kind
 from tracker.errors import UserError
+from tracker.flight.run import run_scenario
 from tracker.outputs import check_out_dir, make_out_dir
+from tracker.sim.build import build
+from tracker.sim.dispersions import MonteCarloSpec
 from tracker.sim.kinds import aircraft_kind
+from tracker.sim.path_error import path_distance_m
 from tracker.sim.registry import law_entry
+from tracker.sim.scenario import MAX_SEED, ScenarioError, load_scenario
+from tracker.sim.verdict import VERDICTS
 
 SERIES_HZ = 1.0  # decimation of the stored true position error series
 MAX_RUNS = 100_000  # a plan holds every run's parameters in memory
@@ -36,8 +48,6 @@ MAX_JOBS_PER_CORE = 4  # each worker is a process of ~60 MB with JSBSim
 
 def check_jobs(jobs: int | None) -> None:
     """``--jobs`` between 1 and MAX_JOBS_PER_CORE per core (more only thrash memory)."""
-    import os
-
     most = MAX_JOBS_PER_CORE * (os.cpu_count() or 1)
     if jobs is not None and not 1 <= jobs <= most:
         raise UserError(f"--jobs: must be 1 to {most} ({MAX_JOBS_PER_CORE} per core), got {jobs}")
@@ -60,10 +70,6 @@ class Job:
 
 def run_one(job: Job) -> dict:
     """Fly one run (in a worker). Never raises: failures come back as a status."""
-    from tracker.batch.montecarlo import overrides_for
-    from tracker.flight.run import run_scenario
-    from tracker.sim.scenario import load_scenario
-
     t0 = time.perf_counter()
     row = {
         "idx": job.index,
@@ -118,8 +124,6 @@ def _fill(row: dict, job: Job, scn, res, out: Path | None) -> None:
 
 def _series(cols: dict, step: int) -> list[list[float]]:
     """[t, true position error, true path error] every ``step`` control samples."""
-    from tracker.sim.path_error import path_distance_m
-
     pos = np.hypot(cols["x_e_true_m"], cols["y_e_true_m"])[::step]
     x, y = cols["x_m"][::step], cols["y_m"][::step]
     path = path_distance_m(x, y, cols["x_r_m"], cols["y_r_m"])
@@ -141,12 +145,6 @@ def plan(
 ) -> Plan:
     """Validate everything and build the jobs, before anything is created: the scenario, its
     dispersions, --runs, --logs, --out and any results.sqlite already there."""
-    import yaml
-
-    from tracker.batch.montecarlo import draw_params
-    from tracker.sim.dispersions import MonteCarloSpec
-    from tracker.sim.scenario import MAX_SEED, ScenarioError, load_scenario
-
     if logs not in LOGS:
         raise UserError(f"--logs: must be one of {', '.join(LOGS)}, not {logs!r}")
     for d in (out, out / "logs", out / "work"):  # a run's folders are made below these
@@ -194,10 +192,6 @@ def _check_jobs(scenario: Path, jobs: list[Job], raw: dict) -> None:
     kind whose build costs nothing and cannot fail to trim (``built_at_plan``: the kinematic
     aircraft), it also builds (a law the aircraft cannot fly is refused here, not in every
     run)."""
-    from tracker.batch.montecarlo import overrides_for
-    from tracker.sim.build import build
-    from tracker.sim.scenario import load_scenario
-
     firsts = {}
     for j in jobs:
         firsts.setdefault(j.params.get("law"), j)
@@ -226,7 +220,6 @@ def run_batch(
     p = plan(scenario, out, runs, seed, logs, list(overrides))
     if not scheduler:
         return execute(p, jobs=jobs, progress=progress)
-    from tracker.batch.cluster import connect, quiet_logs
 
     client = connect(scheduler, security)
     with quiet_logs():
@@ -247,8 +240,6 @@ def execute(p: Plan, *, jobs: int = 1, client=None, progress: bool = True) -> di
         todo = [j for j in p.jobs if j.index not in done]
         bar = None
         if progress:
-            from tqdm import tqdm
-
             bar = tqdm(total=p.runs, initial=len(done), unit="run", dynamic_ncols=True)
 
         def record(row: dict) -> None:
@@ -269,12 +260,8 @@ def execute(p: Plan, *, jobs: int = 1, client=None, progress: bool = True) -> di
 
         try:
             if client is not None:
-                from tracker.batch.cluster import run_dask
-
                 run_dask(client, todo, run_one, record, died)
             elif todo:
-                from tracker.batch.pool import Pool
-
                 Pool(min(jobs, len(todo)), run_one).run(todo, record, died)
         finally:
             if bar is not None:
@@ -292,7 +279,5 @@ def execute(p: Plan, *, jobs: int = 1, client=None, progress: bool = True) -> di
 
 def tracking_counts(rows: list[dict]) -> dict[str, int]:
     """Runs per tracking verdict, every verdict listed; "none" for runs without one."""
-    from tracker.sim.verdict import VERDICTS
-
     c = Counter(r.get("tracking") or "none" for r in rows)
     return {v: c.get(v, 0) for v in VERDICTS} | ({"none": c["none"]} if c["none"] else {})

@@ -24,6 +24,7 @@ import numpy as np
 from tracker.messages import AircraftState, NavEstimate
 from tracker.navigation import ekf, ekf_design
 from tracker.navigation.ekf_design import EkfDesign
+from tracker.navigation.ekf_nav_py import EkfNavPython
 from tracker.navigation.gps import Fix, GpsReceiver
 from tracker.navigation.imu import ROLL_DEADBAND_RADPS, Attitude, Imu
 from tracker.navigation.sensors import WhiteSensor
@@ -218,6 +219,4 @@ def ekf_block(*args, **kwargs):
     its speed, the compiled one 4-5 %; README, Navigation, "What it costs")."""
     if COMPILED:
         return EkfNav(*args, **kwargs)
-    from tracker.navigation.ekf_nav_py import EkfNavPython
-
     return EkfNavPython(*args, **kwargs)
