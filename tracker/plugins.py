@@ -20,6 +20,7 @@ import difflib
 import importlib
 from collections.abc import Iterator
 from importlib.metadata import EntryPoint, entry_points
+from operator import attrgetter
 from typing import Any, Generic, TypeVar
 
 from tracker.errors import UserError
@@ -44,9 +45,7 @@ def resolve(ref: Any) -> Any:
         return ref
     module, _, name = ref.partition(":")
     obj = importlib.import_module(module)
-    for part in name.split(".") if name else ():
-        obj = getattr(obj, part)  # the attribute path of a "module:name" reference
-    return obj
+    return attrgetter(name)(obj) if name else obj
 
 
 def did_you_mean(name: str, known: list[str]) -> str:
