@@ -20,6 +20,7 @@ import difflib
 import importlib
 from collections.abc import Iterator
 from importlib.metadata import EntryPoint, entry_points
+from operator import attrgetter
 from typing import Any, Generic, TypeVar
 
 from tracker.errors import UserError
@@ -44,9 +45,7 @@ def resolve(ref: Any) -> Any:
         return ref
     module, _, name = ref.partition(":")
     obj = importlib.import_module(module)
-    for part in name.split(".") if name else ():
-        obj = getattr(obj, part)  # the attribute path of a "module:name" reference
-    return obj
+    return attrgetter(name)(obj) if name else obj
 
 
 def did_you_mean(name: str, known: list[str]) -> str:
@@ -64,6 +63,7 @@ class Registry(Generic[E]):
         self._entries: dict[str, E] = {}
         self._origin: dict[str, str] = {}  # name -> who registered it
         self._plugins_loaded = group is None
+        self._failure: PluginError | None = None
 
     def register(self, entry: E, origin: str = "uavtrack-sim") -> E:
         """Add ``entry`` under its ``name``; ValueError if the name is taken."""
@@ -91,8 +91,8 @@ class Registry(Generic[E]):
         except KeyError:
             known = sorted(self._entries)
             raise UnknownName(
-                f"unknown {self.what} {name!r}{did_you_mean(name, known)} "
-                f"(known: {', '.join(known)})"
+                f"unknown {self.what} {name!r}; known {self.what}s: {', '.join(known)}"
+                + did_you_mean(name, known)
             ) from None
 
     def __contains__(self, name: object) -> bool:
@@ -117,12 +117,20 @@ class Registry(Generic[E]):
         return self._origin[name]
 
     def _load_plugins(self) -> None:
-        """Load the group's entry points, once, on first use."""
+        """Load the group's entry points, once, on first use; a plug-in that failed is
+        reported again at every later lookup (the registry is not silently without it)."""
+        if self._failure is not None:
+            raise self._failure
         if self._plugins_loaded:
             return
-        self._plugins_loaded = True  # a failing plug-in is reported once, not on every lookup
+        self._plugins_loaded = True
         for ep in sorted(entry_points(group=self.group), key=lambda e: e.name):
-            self.register(self._load(ep), _dist(ep))
+            try:
+                entry = self._load(ep)
+            except PluginError as exc:
+                self._failure = exc
+                raise
+            self.register(entry, _dist(ep))
 
     def _load(self, ep: EntryPoint) -> E:
         where = f"plug-in {_dist(ep)}: entry point {ep.name!r} in {self.group}"

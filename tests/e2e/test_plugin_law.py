@@ -10,6 +10,7 @@ installs the plug-in alone (``--no-deps``): the only download is its build backe
 from __future__ import annotations
 
 import json
+import os
 import shutil
 import sqlite3
 import subprocess
@@ -78,7 +79,7 @@ def test_a_plugin_law_installed_from_its_own_package_flies_in_compare(tmp_path):
 
 
 def test_a_misspelt_law_is_unknown_and_the_nearest_is_named():
-    with pytest.raises(ValueError, match="unknown law 'npgf'; did you mean 'npfg'"):
+    with pytest.raises(ValueError, match="unknown law 'npgf'; known laws: .*; did you mean 'npfg'"):
         LAWS.get("npgf")
 
 
@@ -119,3 +120,26 @@ def test_a_bad_plugin_is_one_line_naming_its_distribution(
     with pytest.raises(PluginError, match=f"plug-in {name}: entry point .*{message}") as err:
         reg.get("low2010")
     assert "\n" not in str(err.value)
+    with pytest.raises(PluginError):  # and at every later lookup: never silently without it
+        reg.get("low2010")
+
+
+def test_a_broken_plugin_stops_the_command_with_one_line_and_exit_2(tmp_path):
+    _distribution(
+        tmp_path, "broken", "uavtrack_sim.laws", "broken = broken_mod:ENTRY", "import nowhere\n"
+    )
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(tmp_path), str(ROOT)])}
+    argv = [
+        sys.executable,
+        "-m",
+        "tracker.cli",
+        "run",
+        str(KINEMATIC),
+        "--out",
+        str(tmp_path / "r"),
+    ]
+    run = subprocess.run(argv, capture_output=True, text=True, env=env, cwd=tmp_path)
+    assert run.returncode == 2, run.stderr
+    (line,) = run.stderr.strip().splitlines()
+    assert "plug-in broken: entry point 'broken' in uavtrack_sim.laws failed to load" in line
+    assert "ModuleNotFoundError" in line and not (tmp_path / "r").exists()

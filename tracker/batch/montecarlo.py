@@ -12,6 +12,7 @@ import re
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from aircraft import DEFAULT_AIRCRAFT, MODELS_DIR
 from tracker.sim.atmosphere import level_wind_at_20ft_mps
@@ -104,7 +105,7 @@ def grid_cell(sources: dict, index: int) -> dict:
     axes = [
         (name, d.values)
         for name in GRID_ORDER
-        if getattr(d := sources.get(name), "dist", None) == "grid"
+        if (d := sources.get(name)) is not None and d.dist == "grid"
     ]
     cell = index % math.prod(len(v) for _, v in axes) if axes else 0
     out = {}
@@ -233,8 +234,6 @@ def _mark_derived(text: str, src: Path) -> str:
 def scaled_profile(base: dict, aircraft: str, factor: float, work: Path, write: bool = True):
     """The autopilot profile with every PID gain scaled, written into ``work``; without
     ``write``, the profile itself (its gains checked)."""
-    import yaml
-
     src = Path(base["profile"]) if base.get("profile") else MODELS_DIR / aircraft / "autopilot.yaml"
     try:
         raw = yaml.safe_load(src.read_text())
