@@ -88,6 +88,7 @@ def _draw_gains(ax, m: dict, z: np.ndarray, rms: np.ndarray) -> None:
     ax.plot([], [], color="navy", ls="--", label="linear boundary (|z| = 1)")
     ax.plot([], [], color="k", ls=":", label="rule bound, eqs. (26)-(27)")
     ax.set(xscale="log", yscale="log", xlabel="k_x / (B_v / 5)", ylabel="k_y / (B_psi / (5 V_r))")
+    _plain_ticks(ax, kx_f, ky_f)
     handles, _ = ax.get_legend_handles_labels()
     handles += [Patch(color=c, label=n) for n, c in COLOURS.items()]
     ax.legend(handles=handles, fontsize=7, loc="lower left")
@@ -105,10 +106,24 @@ def _draw_rate(ax, m: dict, rate: list[dict]) -> None:
             if r < len(c["classes"]):
                 ax.scatter([f], [v], color=COLOURS[c["classes"][r]], s=22, zorder=3)
     ax.axvline(m["rule"]["fc_min_hz"], color="k", ls=":", lw=1.5, label="rule bound, eq. (28)")
-    if m["measured"].get("fc_hz", {}).get("median"):
-        ax.axvline(m["measured"]["fc_hz"]["median"], color="crimson", lw=2, label="measured")
+    fc_meas = m["measured"].get("fc_hz", {})
+    if fc_meas.get("median"):
+        low = {p["kind"] for p in fc_meas["per_seed"]} == {"above"}
+        what = "measured (a bound: converged to the lowest f_c)" if low else "measured"
+        ax.axvline(fc_meas["median"], color="crimson", lw=2, label=what)
     if m["linear"]["fc_hz"]:
         ax.axvline(m["linear"]["fc_hz"], color="navy", ls="--", lw=1.8, label="linear")
     ax.set(xscale="log", yscale="log", xlabel="f_c [Hz]", ylabel="rms position error [m]")
     ax.set_title("control rate at the design gains", fontsize=10)
     ax.legend(fontsize=7)
+
+
+def _plain_ticks(ax, kx_f: list[float], ky_f: list[float]) -> None:
+    """Ticks at about five of the grid's own factors, written plainly (0.2, 0.5, 1, 2, 4)."""
+    from matplotlib.ticker import FixedLocator, NullLocator
+
+    for axis, v in ((ax.xaxis, kx_f), (ax.yaxis, ky_f)):
+        ticks = sorted({float(f"{x:.2g}") for x in v[:: max(1, len(v) // 5)]} | {1.0})
+        axis.set_major_locator(FixedLocator(ticks))
+        axis.set_minor_locator(NullLocator())
+        axis.set_ticklabels([f"{t:g}" for t in ticks])
