@@ -19,7 +19,8 @@ def test_the_printed_factors_are_the_shipped_maps(aircraft):
     for d in maps:
         for k in ("kx", "ky"):
             if d["conservatism"].get(k):
-                assert f"past {d['conservatism'][k]:.2g}x" in text
+                least = "at least " if d["measured"][f"{k}_factor"]["grid_end"] else ""
+                assert f"up to {least}{d['conservatism'][k]:.2g}x" in text
 
 
 def test_an_airframe_without_a_map_says_so():

@@ -52,11 +52,13 @@ def shipped_lines(aircraft: str) -> list[str]:
                 s = d["measured"][f"{k}_factor"]
                 rec = r.get(k) or {}
                 keep = f", keep {rec['factor']:.2g}x for the best rms" if rec else ""
+                least = "at least " if s.get("grid_end") else ""
                 parts.append(
-                    f"{name} oscillates past {c[k]:.2g}x its bound (seeds {s['min']:.2g}-"
-                    f"{s['max']:.2g}){keep}"
+                    f"{name} converges up to {least}{c[k]:.2g}x its bound (seeds "
+                    f"{s['min']:.2g}-{s['max']:.2g}){keep}"
                 )
         if c.get("fc"):
-            parts.append(f"eq. (28) asks {c['fc']:.2g}x the f_c that converges")
+            least = "at least " if d["measured"]["fc_hz"].get("grid_end") else ""
+            parts.append(f"eq. (28) asks {least}{c['fc']:.2g}x the lowest f_c that converges")
         lines.append(head + " " + "; ".join(parts or ["no boundary inside the grid"]))
     return lines
