@@ -27,8 +27,11 @@ def digest(m: dict, *, noise: str, command: str) -> dict:
         "runs_per_cell": m["runs_per_cell"],
         "grid": m["grid"],
         "rule": m["rule"],
-        "measured": {
-            k: {s: meas[k][s] for s in ("median", "min", "max")} for k in keep if k in meas
+        "measured": {  # grid_end: the boundary lies beyond the grid (a lower bound)
+            k: {s: meas[k][s] for s in ("median", "min", "max")}
+            | {"grid_end": any(p["kind"] == "above" for p in meas[k]["per_seed"])}
+            for k in keep
+            if k in meas
         },
         "conservatism": m["conservatism"],
         "linear": m["linear"]["conservatism"] | {"inner_loops": m["linear"]["inner_loops"]},
