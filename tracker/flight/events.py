@@ -138,9 +138,9 @@ class HeldRecorder(Observer):
 
 
 def held_recorder(law) -> HeldRecorder | None:
-    """A ``HeldRecorder`` for a law with a ``held`` method; None for the others."""
-    held = getattr(law, "held", None)  # a law may say whether it held its course
-    return HeldRecorder(held) if callable(held) else None
+    """A ``HeldRecorder`` for a law whose registry entry says it reports ``held``; None for
+    the others."""
+    return HeldRecorder(law.held) if law_entry(law.name).reports_held else None
 
 
 HELD_WHAT = (

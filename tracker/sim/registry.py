@@ -63,6 +63,9 @@ class LawEntry:
     needs_bank: bool = False  # commands bank: needs an aircraft with a bank loop
     prop2_bound: bool = False  # its error obeys Proposition 2's bound ||chi0|| exp(-k t)
     saturation_note: str = ""  # what it does when the envelope clips its speed (events)
+    # the law offers ``held(ref, nav) -> (course held, ground speed held)`` (events report
+    # the stretches where either is lost)
+    reports_held: bool = False
 
     def build(self, params: Frozen, ctx: LawContext) -> TrackingLaw:
         """The law, checked against what the aircraft offers (a bank command)."""
@@ -87,12 +90,21 @@ def register_law(
     needs_bank: bool = False,
     prop2_bound: bool = False,
     saturation_note: str = "",
+    reports_held: bool = False,
 ) -> LawEntry:
     """Make a law selectable as ``tracker.law: NAME`` (or ``{kind: NAME, ...params}``).
     ``turn_rate_feedforward``: whether the law reads ``tracker.turn_rate_feedforward`` (a law
     that commands bank has its own curvature term, or none, and says so with False)."""
     entry = LawEntry(
-        name, params, make, summary, turn_rate_feedforward, needs_bank, prop2_bound, saturation_note
+        name,
+        params,
+        make,
+        summary,
+        turn_rate_feedforward,
+        needs_bank,
+        prop2_bound,
+        saturation_note,
+        reports_held,
     )
     return LAWS.register(entry)
 
@@ -139,6 +151,7 @@ register_law(
     prop2_bound=True,
     saturation_note="the course is held where the envelope allows it and the ground speed along "
     "it clipped: the along-track error absorbs what the envelope cannot give",
+    reports_held=True,
 )
 
 
