@@ -254,7 +254,8 @@ def test_every_shipped_mission_converges_with_its_law(capsys, tmp_path, name):
     assert s["status"] == "completed" and s["tracking"] == "converged", s["tracking_reason"]
     m = s["metrics"]
     assert m["rms_path_err_m"] < 3.0 and m["max_path_err_m"] < 10.0
-    assert all(p["t_passed_s"] is not None for p in s["marks"])
+    due = [p for p in s["marks"] if p["t_scheduled_s"] < s["sim_time_s"] - 10.0]
+    assert due and all(p["t_passed_s"] is not None and abs(p["error_s"]) < 2.0 for p in due)
     if name != "compare_racetrack_wind":  # it repeats until the end of the flight
         assert abs(m["arrival_err_s"]) < 1.0
     cols = columns(tmp_path / "out" / "run.mcap", "/tracker", ["t_s"])

@@ -106,7 +106,7 @@ class Mission:
         for m in self.marks:
             if m.s_m < cap - 1e-9 or m.kind == "end":
                 x, y, _, _ = self.geometry.pose_at(m.s_m)
-                out.append((m.label, x, y))
+                out.append((m.label.split(" (")[0], x, y))  # "piece 2", "end of the path"
         return out
 
 
