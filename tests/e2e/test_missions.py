@@ -126,6 +126,14 @@ def test_arrive_at_s_sets_when_the_end_is_reached_and_each_leg_is_an_event(capsy
             "piece 3 (line 1500 m)",
         ]
         assert [e[0] for e in legs] == pytest.approx([p["t_passed_s"] for p in s["marks"][:3]])
+        # by another route: when the logged true track crosses the normals at the second
+        # leg's start (x = 1500 m, flying north) and at the end (y = 1900 m, flying east)
+        c = tracker_cols(out)
+        t_leg2 = np.interp(1500.0, c["x_m"][c["y_m"] < 200], c["t_s"][c["y_m"] < 200])
+        assert s["marks"][1]["t_passed_s"] == pytest.approx(t_leg2, abs=0.05)
+        east = c["x_m"] > 1800
+        t_end = np.interp(1900.0, c["y_m"][east], c["t_s"][east])
+        assert s["metrics"]["arrival_err_s"] == pytest.approx(t_end - t_arr, abs=0.05)
 
 
 def test_an_arrival_time_the_envelope_cannot_fly_is_bad_input_naming_the_key(capsys, tmp_path):

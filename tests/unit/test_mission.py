@@ -79,6 +79,21 @@ def test_arrive_at_is_the_constant_v_r_that_ends_the_repeated_path_then():
         build_mission((0, 0, 0), RACETRACK, True, 300.0, 400)
 
 
+def test_a_negative_arc_angle_turns_left():
+    """{arc: {radius_m: 200, angle_deg: -90}} from heading north: the path ends 200 m north and
+    200 m west (y = -200), heading west, with omega_r = -V_r / R."""
+    scn = scenario(
+        _path_scenario(
+            {"path": [{"arc": {"radius_m": 200, "angle_deg": -90}}], "speed": {"v_r_mps": 20}},
+            duration_s=20,
+        )
+    )
+    m = scn.mission()
+    x, y, chi, kappa = m.geometry.pose_at(m.length_m)
+    assert (x, y, chi) == pytest.approx((200.0, -200.0, -math.pi / 2))
+    assert m.pose_at_t(1.0).omega_radps == pytest.approx(-20.0 / 200.0)
+
+
 def test_a_repeat_of_a_path_that_does_not_close_is_refused():
     with pytest.raises(ValueError, match=r"trajectory\.repeat: the path does not close"):
         build_mission((0, 0, 0), RACETRACK[:3], 2, SpeedProfile([(0, V)]), 100)
@@ -144,6 +159,10 @@ def _path_scenario(traj: dict, **changes) -> dict:
         ),
         ({"segments": [{"duration_s": 9, "v_r_mps": 25}], "repeat": 2}, "repeat"),
         ({"segments": [{"duration_s": 9, "v_r_mps": 25}], "repeat": True}, "repeat"),
+        (
+            {"path": [{"line": {"length_m": 100}}], "speed": {"v_r_mps": 25}, "method": "euler"},
+            "method: applies to segments",
+        ),
         (
             {
                 "waypoints": {

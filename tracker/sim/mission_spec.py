@@ -143,6 +143,10 @@ class TrajectorySpec(Frozen):
                     raise ValueError(f"{key}: applies to a path or waypoints, not to segments")
         elif self.speed is None:
             raise ValueError(f"speed: a {forms[0]} needs one ({{v_r_mps: 25}}, ...)")
+        elif self.method != "rk4":
+            raise ValueError(
+                f"method: applies to segments (a {forms[0]}'s reference is in closed form)"
+            )
         if self.repeat is False:
             raise ValueError("repeat: a number of laps, or true (until duration_s)")
         if self.waypoints is not None and self.start != PoseSpec():
