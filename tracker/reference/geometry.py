@@ -72,11 +72,18 @@ class PathGeometry:
     def from_pieces(
         cls, x_m: float, y_m: float, chi_rad: float, pieces: Sequence[tuple[float, float]]
     ) -> PathGeometry:
-        """The path from a start pose and (length [m], curvature [1/m]) pieces."""
-        split: list[tuple[float, float]] = []
+        """The path from a start pose and (length [m], curvature [1/m]) pieces (a speed ramp
+        on a line, drawn in many steps, is one line here)."""
+        merged: list[list[float]] = []  # consecutive pieces of one curvature are one piece
         for length, kappa in pieces:
             if not length > 0:
                 raise ValueError(f"a piece's length must be positive, got {length}")
+            if merged and merged[-1][1] == kappa:
+                merged[-1][0] += length
+            else:
+                merged.append([float(length), float(kappa)])
+        split: list[tuple[float, float]] = []
+        for length, kappa in merged:
             n = max(1, math.ceil(abs(kappa) * length / MAX_PIECE_TURN_RAD - 1e-9))
             split += [(length / n, kappa)] * n
         s, x, y, chi = 0.0, float(x_m), float(y_m), float(chi_rad)
