@@ -69,8 +69,12 @@ def test_marks_are_passed_when_the_foot_reaches_them_and_the_arrival_is_the_ends
     ]
     assert [p.error_s for p in passes] == pytest.approx([0.0, 10.0, 20.0], abs=1e-9)
     assert arrival_error_s(m, passes) == pytest.approx(20.0)
-    short = mark_passes(m, t[:300], e.s_foot_m[:300])  # 60 s: 1.2 km flown
-    assert short[-1].t_passed_s is None and math.isnan(arrival_error_s(m, short))
+    short = mark_passes(m, t[:300], e.s_foot_m[:300])  # 60 s: 1.2 km flown, the end not due
+    assert [p.label for p in short] == ["piece 1 (first)", "piece 2 (second)"]
+    assert math.isnan(arrival_error_s(m, short))
+    late = mark_passes(m, t[:460], e.s_foot_m[:460])  # 92 s: the end was due at 80 s
+    assert late[-1].label == "end of the path" and late[-1].t_passed_s is None
+    assert math.isnan(arrival_error_s(m, late))
 
 
 def test_overlapping_laps_are_told_apart_by_the_schedule():

@@ -84,7 +84,8 @@ def path_errors(
 
 def mark_passes(mission: Mission, t_s: np.ndarray, s_foot_m: np.ndarray) -> list[MarkPass]:
     """The time each mark was passed (module docstring): the first sample whose foot reached
-    the mark's arc length, interpolated linearly with the previous one."""
+    the mark's arc length, interpolated linearly with the previous one. A mark neither passed
+    nor due within the flight (the laps of ``repeat: true`` drawn beyond it) is left out."""
     t, s = np.asarray(t_s, float), np.asarray(s_foot_m, float)
     if t.size == 0:
         return []
@@ -95,7 +96,8 @@ def mark_passes(mission: Mission, t_s: np.ndarray, s_foot_m: np.ndarray) -> list
     out = []
     for m, t_sched, i in zip(mission.marks, t_marks, idx, strict=True):
         if i >= t.size:
-            out.append(MarkPass(m.label, m.kind, m.s_m, t_sched, None, None))
+            if t_sched <= t[-1]:  # due, and not reached: late
+                out.append(MarkPass(m.label, m.kind, m.s_m, t_sched, None, None))
             continue
         if i == 0:
             t_pass = float(t[0])
