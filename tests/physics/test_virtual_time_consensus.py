@@ -140,3 +140,20 @@ def test_given_one_vehicle_behind_its_schedule_when_progress_enters_then_the_oth
     assert disagreement_s(xi[-1]) < 0.2 * disagreement_s(xi[0])  # progress agrees
     _, g0, _, _ = fly([0.0, 0.0, 0.0], k=0.5, k_p=0.0, lag=lag, max_rate=0.3, t_s=20.0)
     assert g0[-1, 0] > g[-1, 0]  # without the progress term its own reference does not wait
+
+
+def test_given_a_sampled_circle_when_read_between_samples_then_it_is_the_closed_form_circle():
+    from tracker.reference.generator import ReferenceGenerator, Segment, analytic_circle
+    from tracker.reference.sampled import SampledReference
+
+    seg = [Segment(100.0, 25.0, 0.05)]
+    ref = SampledReference(ReferenceGenerator(0.0, 0.0, 0.3, seg, 5.0, "rk4"), 120.0)
+    t = np.linspace(0.0, 99.9, 777)  # mostly between samples
+    got = np.array([ref.pose_at(float(x)) for x in t])
+    x, y = analytic_circle(t, 0.0, 0.0, 0.3, 25.0, 0.05)
+    assert np.max(np.hypot(got[:, 0] - x, got[:, 1] - y)) < 1e-3  # RK4 + Hermite, 5 m apart
+    np.testing.assert_allclose(got[:, 2], 0.3 + 0.05 * t, atol=1e-9)
+    assert ref.length_m == pytest.approx(2500.0) and ref.end_s == 100.0
+    gen = ReferenceGenerator(0.0, 0.0, 0.3, seg, 5.0, "rk4")
+    p = gen.advance(37)  # at a sample time: the generator's own pose, exactly
+    assert ref.pose_at(37 / 5.0)[:3] == (p.x_m, p.y_m, p.psi_rad)

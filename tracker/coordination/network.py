@@ -50,6 +50,13 @@ class Network:
         self._queue: deque[tuple[int, int, np.ndarray, np.ndarray, np.ndarray]] = deque()
         self.counts = Counts()
 
+    def silence(self, i: int) -> None:
+        """Vehicle i is gone: its links carry nothing more, and what it sent is forgotten."""
+        keep = (self._send != i) & (self._recv != i)
+        self._send, self._recv = self._send[keep], self._recv[keep]
+        self.last_stamp[:, i] = -1
+        self.last_stamp[i, :] = -1
+
     def due(self, k: int) -> bool:
         """True at a send tick."""
         return k % self.period_ticks == 0

@@ -117,6 +117,12 @@ class VirtualTime:
         self._prune(k0, have)
         return self.rate
 
+    def remove(self, i: int) -> None:
+        """Vehicle i ended its flight: nobody waits for it any more."""
+        self.a = self.a.copy()
+        self.a[i, :] = self.a[:, i] = 0.0
+        self.net.silence(i)
+
     def _send(self, s: int, xi: np.ndarray) -> None:
         self._history[s] = xi
         self.net.send(s, xi)

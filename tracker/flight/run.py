@@ -260,7 +260,12 @@ def run_scenario(
     """Fly ``scn``; with ``out`` write run.mcap, summary.json and fig5.png there.
 
     Everything that can be wrong with the input (the scenario, the output directory, an
-    untrimmable start) is found before anything is written."""
+    untrimmable start) is found before anything is written. A fleet (``vehicles:``) is
+    flown by ``tracker.flight.fleet_run.run_fleet`` (its summary a ``FleetSummary``)."""
+    if scn.vehicles is not None:
+        from tracker.flight.fleet_run import run_fleet
+
+        return run_fleet(scn, out, progress=progress, force=force, keep_samples=keep_samples)
     wall0 = time.perf_counter()
     if out is not None:
         check_out_dir(out, force)

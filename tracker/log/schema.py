@@ -22,10 +22,24 @@ SETPOINT_FIELDS = (
 TRACKER_FIELDS = TrackerSample._fields
 STATE_FIELDS = AircraftState._fields + SETPOINT_FIELDS
 NAVIGATION_FIELDS = NavigationSample._fields
+# /coordination of a fleet: one message per vehicle per control sample; the counts are the
+# network's totals so far (tracker.coordination.network)
+COORDINATION_FIELDS = (
+    "t_s",
+    "vehicle_index",
+    "gamma_s",
+    "gamma_rate",
+    "xi_s",
+    "lag_s",
+    "sent",
+    "delivered",
+    "lost",
+)
 MESSAGES = {
     "TrackerSample": TRACKER_FIELDS,
     "AircraftState": STATE_FIELDS,
     "NavigationSample": NAVIGATION_FIELDS,
+    "CoordinationSample": COORDINATION_FIELDS,
 }
 
 
@@ -54,3 +68,4 @@ _CLASSES = _build()
 TrackerSampleMsg = _CLASSES["TrackerSample"]
 AircraftStateMsg = _CLASSES["AircraftState"]
 NavigationSampleMsg = _CLASSES["NavigationSample"]
+CoordinationSampleMsg = _CLASSES["CoordinationSample"]

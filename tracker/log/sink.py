@@ -15,9 +15,10 @@ index is the position in ``TOPICS``. Kinds (payload doubles are little-endian fl
   POSE       x, y, z, phi, theta, psi in frame "ned": a foxglove.PoseInFrame
   TRANSFORM  the same six: a foxglove.FrameTransform "ned" -> "aircraft"
   METADATA   a JSON object {"name": str, "data": {str: str}} (topic and time unused)
-Usage: ``python -m tracker.log.sink OUT.mcap``: writes READY on stdout once set up, exits 0
-once the file is finalised, or EXIT_UNWRITTEN (the reason on stdout, no traceback) if the file
-system refused it.
+Usage: ``python -m tracker.log.sink OUT.mcap [ID,...]`` (a fleet's vehicle ids): writes READY
+on stdout once set up, exits 0 once the file is finalised, or EXIT_UNWRITTEN (the reason on
+stdout, no traceback) if the file system refused it. The topic index of a frame is the position
+in ``topics_for(ids)`` (``TOPICS`` for one vehicle).
 """
 
 from __future__ import annotations
@@ -35,7 +36,12 @@ from foxglove_schemas_protobuf.Log_pb2 import Log
 from foxglove_schemas_protobuf.PoseInFrame_pb2 import PoseInFrame
 
 from tracker.angles import quat_from_euler
-from tracker.log.schema import AircraftStateMsg, NavigationSampleMsg, TrackerSampleMsg
+from tracker.log.schema import (
+    AircraftStateMsg,
+    CoordinationSampleMsg,
+    NavigationSampleMsg,
+    TrackerSampleMsg,
+)
 from tracker.log.wire import PoseEncoder, TransformEncoder, doubles_encoder
 from tracker.peak_rss import report_at_exit
 
@@ -58,6 +64,26 @@ TOPICS: dict[str, type] = {
     "/navigation": NavigationSampleMsg,  # appended: the topic index of every other stays
 }
 TOPIC_INDEX = {topic: i for i, topic in enumerate(TOPICS)}
+VEHICLE_TOPICS = ("/tracker", "/aircraft/state", "/aircraft/pose", "/reference/pose", "/tf")
+VEHICLE_TOPICS += ("/navigation",)
+
+
+def topics_for(vehicles: tuple[str, ...] = ()) -> dict[str, type]:
+    """The log's topics: today's for one vehicle; for a fleet, each vehicle's under its id
+    (``/uav1/tracker``, ...; its ``/uav1/tf`` moves frame ``uav1``), the shared ``/tf``
+    (world -> ned) and ``/events``, and ``/coordination``."""
+    if not vehicles:
+        return TOPICS
+    out: dict[str, type] = {"/tf": FrameTransform, "/events": Log}
+    out["/coordination"] = CoordinationSampleMsg
+    for v in vehicles:
+        out.update({f"/{v}{t}": TOPICS[t] for t in VEHICLE_TOPICS})
+    return out
+
+
+def child_frame(topic: str) -> str:
+    """The frame a topic's transforms move: ``aircraft`` on /tf, the vehicle's id on its own."""
+    return "aircraft" if topic == "/tf" else topic.split("/")[1]
 
 
 def frame(kind: int, topic_index: int, t_ns: int, payload: bytes) -> bytes:
@@ -67,18 +93,17 @@ def frame(kind: int, topic_index: int, t_ns: int, payload: bytes) -> bytes:
 class _Encoders:
     """Payload -> protobuf bytes, per frame kind (and topic, for DOUBLES)."""
 
-    def __init__(self) -> None:
+    def __init__(self, topics: dict[str, type] = TOPICS) -> None:
         self._doubles = {}
-        for topic, cls in TOPICS.items():
+        self._tf = {}
+        for index, (topic, cls) in enumerate(topics.items()):
             fields = cls.DESCRIPTOR.fields
             if all(f.type == f.TYPE_DOUBLE for f in fields):
                 n = len(fields)
-                self._doubles[TOPIC_INDEX[topic]] = (
-                    struct.Struct(f"<{n}d").unpack,
-                    doubles_encoder(n),
-                )
+                self._doubles[index] = (struct.Struct(f"<{n}d").unpack, doubles_encoder(n))
+            if cls is FrameTransform:
+                self._tf[index] = TransformEncoder("ned", child_frame(topic)).encode
         self._pose = PoseEncoder("ned").encode
-        self._tf = TransformEncoder("ned", "aircraft").encode
 
     def encode(self, kind: int, index: int, t_ns: int, payload: bytes) -> bytes:
         if kind == KIND_DOUBLES:
@@ -91,25 +116,32 @@ class _Encoders:
         if kind == KIND_POSE:
             return self._pose(t_ns, (x, y, z), q)
         if kind == KIND_TRANSFORM:
-            return self._tf(t_ns, (x, y, z), q)
+            return self._tf[index](t_ns, (x, y, z), q)
         raise ValueError(f"unknown frame kind {kind}")
 
 
-def sink(stream: BinaryIO, out_path: str, ready: Callable[[], None] | None = None) -> int:
+def sink(
+    stream: BinaryIO,
+    out_path: str,
+    ready: Callable[[], None] | None = None,
+    vehicles: tuple[str, ...] = (),
+) -> int:
     """Copy framed records from ``stream`` into ``out_path`` until EOF; messages written.
-    ``ready`` is called once the file is open and its channels registered."""
+    ``ready`` is called once the file is open and its channels registered; ``vehicles``: the
+    ids of a fleet's vehicles (``topics_for``)."""
     from mcap.well_known import MessageEncoding
     from mcap.writer import CompressionType, Writer
     from mcap_protobuf.schema import register_schema
 
     n = 0
-    encoders = _Encoders()
+    topics = topics_for(vehicles)
+    encoders = _Encoders(topics)
     with open(out_path, "wb") as f:
         w = Writer(f, chunk_size=CHUNK_BYTES, compression=CompressionType.ZSTD)
         w.start(library="uavtrack-sim")
         schemas: dict[str, int] = {}
         channels = []
-        for topic, cls in TOPICS.items():
+        for topic, cls in topics.items():
             name = cls.DESCRIPTOR.full_name
             if name not in schemas:
                 schemas[name] = register_schema(w, cls)
@@ -139,13 +171,14 @@ def sink(stream: BinaryIO, out_path: str, ready: Callable[[], None] | None = Non
 
 def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
-    if len(args) != 1:
-        print("usage: python -m tracker.log.sink OUT.mcap", file=sys.stderr)
+    if len(args) not in (1, 2):
+        print("usage: python -m tracker.log.sink OUT.mcap [VEHICLE,...]", file=sys.stderr)
         return 2
+    vehicles = tuple(args[1].split(",")) if len(args) == 2 else ()
     report_at_exit("mcap_sink")  # for `uavtrack-sim bench` (only with its variable set)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # when started by hand: stdin ends us
     try:
-        sink(sys.stdin.buffer, args[0], ready=_say_ready)
+        sink(sys.stdin.buffer, args[0], ready=_say_ready, vehicles=vehicles)
     except OSError as exc:  # a full disk, a folder gone: the flight says so, in its one line
         _say(f"{exc.strerror or exc}".encode())
         return EXIT_UNWRITTEN

@@ -39,8 +39,8 @@ from tracker.log.sink import (
     KIND_TRANSFORM,
     POSE_DOUBLES,
     READY,
-    TOPIC_INDEX,
     frame,
+    topics_for,
 )
 from tracker.log.wire import TransformEncoder
 from tracker.messages import (
@@ -118,17 +118,20 @@ class McapLogger(Observer):
 
     per_tick = True  # /aircraft/state, /aircraft/pose and /tf are sampled per aircraft step
 
-    def __init__(
-        self, path: Path, sim_hz: float, state_every: int, pose_every: int, ref_altitude_m: float
-    ):
+    def __init__(self, path: Path, sim_hz: float, state_every: int, pose_every: int,
+                 ref_altitude_m: float, vehicles: tuple[str, ...] = ()):  # fmt: skip
         self.path = Path(path)
-        self._proc = spawn_module("tracker.log.sink", str(self.path), stdout=subprocess.PIPE)
+        self.topic_index = idx = {t: i for i, t in enumerate(topics_for(vehicles))}
+        fleet = (",".join(vehicles),) if vehicles else ()  # a fleet: its ids (sink.topics_for)
+        self._proc = spawn_module(
+            "tracker.log.sink", str(self.path), *fleet, stdout=subprocess.PIPE
+        )
         self._pipe = self._proc.stdin
         self._buf = bytearray()
         self._flushing = False  # True while a flush is under way (an interrupt may cut it)
-        self._i_tracker, self._i_state = TOPIC_INDEX["/tracker"], TOPIC_INDEX["/aircraft/state"]
-        self._i_pose, self._i_ref = TOPIC_INDEX["/aircraft/pose"], TOPIC_INDEX["/reference/pose"]
-        self._i_tf, self._i_nav = TOPIC_INDEX["/tf"], TOPIC_INDEX["/navigation"]
+        self._i_tracker, self._i_state = idx.get("/tracker"), idx.get("/aircraft/state")
+        self._i_pose, self._i_ref = idx.get("/aircraft/pose"), idx.get("/reference/pose")
+        self._i_tf, self._i_nav = idx["/tf"], idx.get("/navigation")
         self._nav_frame = _doubles_frame(len(NAVIGATION_FIELDS))
         self._tracker_frame = _doubles_frame(len(TRACKER_FIELDS))
         self._state_frame = _doubles_frame(len(STATE_FIELDS))
@@ -217,7 +220,7 @@ class McapLogger(Observer):
         t_ns = round(t_s * NS_PER_S)
         log = Log(level=LEVELS[level], message=message, name=name)
         log.timestamp.FromNanoseconds(t_ns)
-        self._put(frame(KIND_PROTOBUF, TOPIC_INDEX["/events"], t_ns, log.SerializeToString()))
+        self._put(frame(KIND_PROTOBUF, self.topic_index["/events"], t_ns, log.SerializeToString()))
 
     # --- observer interface (hot path) ---------------------------------------------------
     def on_control(self, s: TrackerSample, state: AircraftState, nav: NavEstimate) -> None:

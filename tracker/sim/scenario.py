@@ -25,6 +25,7 @@ from tracker.config import (
 from tracker.rates import Rates, integer_ratio
 from tracker.reference.generator import Segment
 from tracker.sim.dispersions import MonteCarloSpec
+from tracker.sim.fleet_sections import MAX_VEHICLES, CoordinationSpec, VehicleSpec, fill_top_level
 from tracker.sim.nav_sections import NavigationSpec, merge_legacy_noise
 from tracker.sim.sections import (
     ALTITUDE_MAX_M,
@@ -77,11 +78,14 @@ class Scenario(Frozen):
     metrics: MetricsSpec = MetricsSpec()
     log: LogSpec = LogSpec()
     montecarlo: MonteCarloSpec | None = None  # used by `uavtrack-sim batch` only
+    # a fleet (tracker.sim.fleet_sections): None flies the one vehicle of the top level
+    vehicles: tuple[VehicleSpec, ...] | None = Field(None, min_length=1, max_length=MAX_VEHICLES)
+    coordination: CoordinationSpec = CoordinationSpec()
 
     @model_validator(mode="before")
     @classmethod
     def _legacy_noise(cls, raw):
-        return merge_legacy_noise(raw)
+        return merge_legacy_noise(fill_top_level(raw))
 
     @field_validator("name")
     @classmethod
@@ -131,6 +135,12 @@ class Scenario(Frozen):
                 f"({self.t_settle_s:g} s), from which the metrics are computed"
             )
         self._only_where_it_acts()
+        if self.vehicles is not None:  # every vehicle is a whole scenario, checked here
+            from tracker.sim.fleet_scenario import check_vehicles
+
+            check_vehicles(self)
+        elif self.coordination != CoordinationSpec():
+            raise ValueError("coordination: has no effect without vehicles (a fleet)")
         return self
 
     def _sizes(self) -> None:

@@ -1,0 +1,89 @@
+"""A fleet's log: one run.mcap, each vehicle's topics under its id, and ``/coordination``.
+
+``FleetLogger`` owns the one writer process (``McapLogger`` with the fleet's ids, so the writer
+registers ``tracker.log.sink.topics_for(ids)``); ``vehicle(id, ...)`` gives the observer of that
+vehicle's loop, a ``McapLogger`` whose topic indices are the vehicle's own and whose messages
+go into the fleet's one buffer: the same hot path as a single flight, message for message.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from tracker.log.schema import COORDINATION_FIELDS
+from tracker.log.sink import KIND_DOUBLES, VEHICLE_TOPICS
+from tracker.log.writer import McapLogger, _doubles_frame
+from tracker.units import NS_PER_S
+
+
+class VehicleLog(McapLogger):
+    """The observer of one vehicle: its ``/<id>/...`` topics, the fleet's writer."""
+
+    def __init__(
+        self,
+        fleet: FleetLogger,
+        vid: str,
+        state_every: int,
+        pose_every: int,
+        ref_altitude_m: float,
+    ):  # no writer process of its own: McapLogger.__init__ is not called
+        parent = fleet.writer
+        idx = parent.topic_index
+        i = {t: idx[f"/{vid}{t}"] for t in VEHICLE_TOPICS}
+        self._i_tracker, self._i_state = i["/tracker"], i["/aircraft/state"]
+        self._i_pose, self._i_ref, self._i_tf = i["/aircraft/pose"], i["/reference/pose"], i["/tf"]
+        self._i_nav = i["/navigation"]
+        for name in ("_nav_frame", "_tracker_frame", "_state_frame", "_pose_frame"):
+            setattr(self, name, getattr(parent, name))
+        self._ns_per_tick, self._sim_hz = parent._ns_per_tick, parent._sim_hz
+        self._state_every, self._pose_every = state_every, pose_every
+        self._ref_z_m = -ref_altitude_m
+        self._parent, self.id = parent, vid
+
+    def _put(self, framed: bytes) -> None:
+        self._parent._put(framed)
+
+    def event(self, t_s: float, level: str, message: str, name: str = "") -> None:
+        self._parent.event(t_s, level, message, name=name or self.id)
+
+    def metadata(self, name: str, data: dict[str, str]) -> None:
+        self._parent.metadata(f"{self.id}/{name}", data)
+
+    def close(self) -> None:  # the fleet closes its one writer
+        pass
+
+
+class FleetLogger:
+    """The writer of a fleet's run.mcap."""
+
+    def __init__(self, path: Path, sim_hz: float, ids: list[str]):
+        self.ids = list(ids)
+        self.writer = McapLogger(path, sim_hz, 1, 1, 0.0, vehicles=tuple(ids))
+        self._i_coord = self.writer.topic_index["/coordination"]
+        self._coord_frame = _doubles_frame(len(COORDINATION_FIELDS))
+
+    def vehicle(self, vid: str, state_every: int, pose_every: int, altitude_m: float):
+        return VehicleLog(self, vid, state_every, pose_every, altitude_m)
+
+    def coordination(self, c, alive) -> None:
+        """One /coordination message per vehicle still flying (``fleet.CoordinationSample``)."""
+        t_ns = round(c.t_s * NS_PER_S)
+        put, fr, i_c = self.writer._put, self._coord_frame, self._i_coord
+        for i in range(len(self.ids)):
+            if alive[i]:
+                put(
+                    fr(
+                        KIND_DOUBLES,
+                        i_c,
+                        t_ns,
+                        c.t_s,
+                        float(i),
+                        float(c.gamma_s[i]),
+                        float(c.rate[i]),
+                        float(c.xi_s[i]),
+                        float(c.lag_s[i]),
+                        float(c.sent),
+                        float(c.delivered),
+                        float(c.lost),
+                    )
+                )
