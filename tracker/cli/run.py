@@ -30,7 +30,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
         raise UserError(str(exc)) from None
     except ValueError as exc:  # e.g. an untrimmable initial condition
         raise UserError(str(exc)) from None
-    if not args.quiet:  # the files are written: a console that fails loses only the text
+    if not args.quiet and scn.vehicles is not None:  # a fleet: one row per vehicle
+        say(res.summary.text(), sys.stdout)
+    elif not args.quiet:  # the files are written: a console that fails loses only the text
         say(table(_rows(res.summary, out), f"{scn.name} (seed {scn.seed})"), sys.stdout)
         say(verdict_line(res.summary), sys.stdout)
     if res.unwritten or res.fault:  # the log or the folder failed: one line, whatever --quiet

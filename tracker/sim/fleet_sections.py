@@ -54,7 +54,7 @@ class CoordinationSpec(Frozen):
     delay_s: float = Field(0.2, ge=0, le=MAX_DELAY_S)
     loss: float = Field(0.0, ge=0, le=1)  # probability that one message is lost
     gain_per_s: float = Field(0.5, gt=0, le=100)  # k of the consensus
-    progress_gain_per_s: float = Field(0.2, ge=0, le=100)  # k_p: the vehicle's own lag
+    progress_gain_per_s: float = Field(1.0, ge=0, le=100)  # k_p: the vehicle's own lag
     max_rate: float = Field(0.3, gt=0, lt=1)  # |gamma' - 1| at most
     arrival_tolerance_s: float = Field(1.0, gt=0, le=3600)  # the verdict's arrival spread
 

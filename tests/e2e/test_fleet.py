@@ -1,0 +1,238 @@
+"""A fleet in one scenario on the kinematic aircraft: lock-step flights that are each
+vehicle's own, coordination that makes a late vehicle's fleet arrive together, one log with
+every vehicle's topics from which the fleet metrics are recomputed, and bad fleet keys."""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+
+import numpy as np
+import pytest
+
+from tracker.flight.run import run_scenario
+from tracker.log.reader import columns, iter_messages, raw_payloads
+from tracker.log.schema import COORDINATION_FIELDS, STATE_FIELDS
+from tracker.sim.fleet import build_fleet, fly_fleet
+from tracker.sim.fleet_metrics import arrival_time_s, min_separation
+from tracker.sim.fleet_scenario import vehicle_scenarios
+from tracker.sim.scenario import Scenario, ScenarioError, _set_dotted, load_scenario
+
+V_R = 30.0  # near the kinematic aircraft's 35 m/s ceiling: 300 m cannot be made up in 40 s
+LINE = {"segments": [{"duration_s": 40, "v_r_mps": V_R}]}
+FLEET = {
+    "aircraft": "kinematic",
+    "duration_s": 60,
+    "seed": 7,
+    "t_settle_s": 20,
+    "navigation": {"gps": {"sigma_x_m": 1.0, "sigma_y_m": 1.0}},
+    "tracker": {"gains": {"k_x": 0.3, "k_y": 0.005}},
+    "vehicles": [
+        {
+            "id": "uav1",
+            "initial": {"tracking_error": {"x_e_m": 0.0}},
+            "trajectory": {"start": {"psi_deg": 0.0}, **LINE},
+        },
+        {
+            "id": "uav2",
+            "altitude_m": 330,
+            "initial": {"tracking_error": {"x_e_m": 300.0}},  # 300 m behind its reference
+            "trajectory": {"start": {"y_m": 300.0, "psi_deg": 0.0}, **LINE},
+        },
+        {
+            "id": "uav3",
+            "altitude_m": 360,
+            "initial": {"tracking_error": {"x_e_m": 0.0}},
+            "trajectory": {"start": {"y_m": 600.0, "psi_deg": 0.0}, **LINE},
+        },
+    ],
+    "coordination": {"kind": "virtual_time", "rate_hz": 2, "delay_s": 0.2, "loss": 0.2},
+}
+
+
+def fleet(changes: dict | None = None) -> Scenario:
+    raw = copy.deepcopy(FLEET)
+    for k, v in (changes or {}).items():
+        _set_dotted(raw, k, v)
+    return Scenario.model_validate(raw)
+
+
+def fly(changes=None, out=None):
+    return run_scenario(fleet(changes), out, progress=False, keep_samples=True)
+
+
+@pytest.fixture(scope="module")
+def logged(tmp_path_factory):
+    """The coordinated fleet, flown once for the tests that read it, with its log."""
+    out = tmp_path_factory.mktemp("fleet") / "run"
+    return fly({"log.state_hz": 30}, out=out), out
+
+
+@pytest.fixture(scope="module")
+def alone():
+    """The same fleet uncoordinated (``none``)."""
+    return fly({"coordination.kind": "none"})
+
+
+def spread(res) -> float:
+    return res.summary.fleet.arrival_spread_s
+
+
+def test_given_coordination_none_when_the_fleet_flies_then_each_vehicle_flies_its_own_flight(
+    alone,
+):
+    res = alone
+    for vs in vehicle_scenarios(fleet({"coordination": {"kind": "none"}})):
+        single = run_scenario(vs, None, progress=False, keep_samples=True).samples
+        vid = vs.name.split("/")[1]
+        for name, col in single.items():
+            np.testing.assert_array_equal(res.samples[vid][name], col, err_msg=name)
+    # each vehicle its own noise stream: the same noise model, different draws
+    n1 = res.samples["uav1"]["x_meas_m"] - res.samples["uav1"]["x_m"]
+    n3 = res.samples["uav3"]["x_meas_m"] - res.samples["uav3"]["x_m"]
+    assert not np.allclose(n1, n3)
+    assert res.summary.fleet.messages_sent == 0
+
+
+def test_given_a_late_vehicle_when_coordinated_then_the_fleet_waits_and_arrives_together(
+    alone, logged
+):
+    none, vt = alone, logged[0]
+    late_s = 300.0 / V_R  # uncoordinated it can only make up 5 m/s of its 10 s of lag
+    assert spread(none) > 0.25 * late_s
+    assert none.summary.fleet.verdict == "not_coordinated"
+    assert spread(vt) < 0.5 and vt.summary.fleet.verdict == "coordinated"
+    arr = vt.summary.fleet.arrival_s
+    assert min(arr.values()) > 40.0 + 2.0  # the others waited for the late one
+    c = vt.samples["/coordination"]
+    assert c["rate"][10, 0] < 1.0 and c["rate"][10, 2] < 1.0
+    # the coordination changes the timing, not the tracking (rms path error, same vehicles)
+    for vid in ("uav1", "uav3"):
+        solo, coordinated = (r.summary.vehicle(vid).metrics.rms_path_err_m for r in (none, vt))
+        assert coordinated <= 1.2 * solo + 0.5
+
+
+def test_given_no_message_delivered_when_loss_is_total_then_the_fleet_is_not_coordinated():
+    res = fly({"coordination.loss": 1.0})
+    f = res.summary.fleet
+    assert f.messages_delivered == 0 and f.messages_lost == f.messages_sent > 0
+    assert spread(res) > 2.0  # only the late vehicle's own reference waits for it
+
+
+def test_given_a_send_rate_when_flown_then_every_link_carries_rate_hz_messages_a_second():
+    for rate_hz in (1.0, 4.0):
+        short = {"duration_s": 25, "t_settle_s": 5, "coordination.loss": 0.0}
+        f = fly({"coordination.rate_hz": rate_hz, **short}).summary.fleet
+        sends = math.floor(25.0 * rate_hz) + 1  # t = 0 .. 25 s inclusive
+        assert f.messages_sent == 6 * sends  # the complete graph of 3: 6 directed links
+        assert f.messages_lost == 0
+
+
+def test_given_no_progress_gain_when_a_vehicle_is_late_then_its_reference_does_not_wait(logged):
+    wait, run_away = logged[0], fly({"coordination.progress_gain_per_s": 0.0})
+    waits, runs = (r.summary.vehicle("uav2").metrics.max_pos_err_m for r in (wait, run_away))
+    assert runs > 2.0 * waits
+
+
+def test_given_an_arrival_tolerance_when_judged_then_the_verdict_follows_it():
+    res = fly({"coordination.kind": "none", "coordination.arrival_tolerance_s": 100.0})
+    assert res.summary.fleet.verdict == "coordinated"
+
+
+def test_given_one_vehicle_that_diverges_when_flying_then_only_its_flight_ends():
+    fl = build_fleet(fleet())
+    ac = fl.vehicles[1].built.aircraft
+    step = ac.step
+
+    def broken(cmd):  # its model fails 10 s in: a NaN state, as a diverging airframe gives
+        s = step(cmd)
+        return s._replace(x_m=math.nan) if s.t_s > 10.0 else s
+
+    ac.step = broken
+    seen = []
+    fly_fleet(fl, fl.scenario.n_ticks, seen.append)
+    st = {v.id: v.status for v in fl.vehicles}
+    assert st == {"uav1": "completed", "uav2": "diverged", "uav3": "completed"}
+    assert 10.0 < fl.vehicles[1].end_t_s < 10.5 and "nan" in fl.vehicles[1].reason.lower()
+    assert seen[-1].alive.tolist() == [True, False, True]
+    # nobody waits for the vehicle that is gone: the two left agree
+    assert abs(seen[-1].xi_s[0] - seen[-1].xi_s[2]) < 0.5
+
+
+def test_given_a_fleet_log_when_read_then_metrics_recompute_from_its_truth(logged):
+    res, out = logged
+    log = out / "run.mcap"
+    topics = {t for t, _, _ in iter_messages(log)}
+    assert {"/uav1/tracker", "/uav2/aircraft/state", "/uav3/navigation", "/coordination"} <= topics
+    assert "/tracker" not in topics and "/aircraft/state" not in topics
+    summary = json.loads((out / "summary.json").read_text())
+    fleet_d = summary["fleet"]
+    ids = ["uav1", "uav2", "uav3"]
+    st = {v: columns(log, f"/{v}/aircraft/state", STATE_FIELDS) for v in ids}
+    scns = vehicle_scenarios(fleet())
+    for v, vs in zip(ids, scns, strict=True):  # arrival: at the sim rate, from the state
+        from tracker.reference.generator import ReferenceGenerator
+
+        t = vs.trajectory
+        gen = ReferenceGenerator(
+            t.start.x_m, t.start.y_m, math.radians(t.start.psi_deg), vs.segments(), t.fs_hz
+        )
+        end = gen.advance(round(40.0 * t.fs_hz))
+        arr = arrival_time_s(st[v]["t_s"], st[v]["x_m"], st[v]["y_m"], end[1:4], 100.0)
+        assert arr == pytest.approx(fleet_d["arrival_s"][v], abs=1 / 5.0)
+        assert summary["vehicles"][ids.index(v)]["arrival_s"] == fleet_d["arrival_s"][v]
+    t = st["uav1"]["t_s"]
+    pos = np.stack(
+        [np.column_stack([st[v]["x_m"], st[v]["y_m"], st[v]["altitude_m"]]) for v in ids], 1
+    )
+    d, _, pair = min_separation(t, pos, ids)
+    assert d == pytest.approx(fleet_d["min_separation_m"], abs=0.5)
+    assert list(pair) == fleet_d["min_separation_pair"]
+    c = columns(log, "/coordination", COORDINATION_FIELDS)
+    assert c["lost"].max() == fleet_d["messages_lost"] > 0
+    xi = c["xi_s"].reshape(-1, 3)
+    w = c["t_s"].reshape(-1, 3)[:, 0] >= 20.0
+    err = np.ptp(xi[w], axis=1)
+    assert np.sqrt(np.mean(err**2)) == pytest.approx(fleet_d["coordination_rms_s"], rel=1e-9)
+    assert summary["verdict"] == res.summary.tracking == "coordinated"
+
+
+def test_given_the_same_seed_when_a_fleet_flies_twice_then_the_log_is_bit_identical(tmp_path):
+    short = {"duration_s": 25, "t_settle_s": 5}
+    fly(short, tmp_path / "a")
+    fly(short, tmp_path / "b")
+    assert raw_payloads(tmp_path / "a" / "run.mcap") == raw_payloads(tmp_path / "b" / "run.mcap")
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"vehicles.1.id": "uav1"}, "vehicles: the id 'uav1' is given twice"),
+        ({"coordination.graph": [["uav1", "uav9"]]}, "coordination.graph: edge"),
+        ({"coordination.delay_s": 0.001}, "coordination.delay_s: 0.001 s is not a whole"),
+        ({"coordination.rate_hz": 7}, "sim_hz / coordination.rate_hz"),
+        ({"vehicles.2.initial.tracking_error.x_e_m": 1e9}, "vehicles.2.initial"),
+        ({"vehicles.0.tracker": {"fc_hz": 2.5}}, "vehicles.0.tracker.fc_hz: a fleet shares"),
+        ({"vehicles.0.colour": "red"}, "vehicles.0.colour"),
+    ],
+)
+def test_given_bad_fleet_keys_when_loaded_then_one_line_names_the_key(tmp_path, change, message):
+    raw = copy.deepcopy(FLEET)
+    for k, v in change.items():
+        _set_dotted(raw, k, v)
+    p = tmp_path / "f.yaml"
+    p.write_text(json.dumps(raw))
+    with pytest.raises(ScenarioError, match=message.replace("(", r"\(")) as e:
+        load_scenario(p)
+    assert "\n" not in str(e.value)
+
+
+def test_given_coordination_without_vehicles_when_loaded_then_it_is_refused(tmp_path):
+    raw = copy.deepcopy(FLEET)
+    first = raw.pop("vehicles")[0]
+    raw.update(initial=first["initial"], trajectory=first["trajectory"])
+    p = tmp_path / "one.yaml"
+    p.write_text(json.dumps(raw))
+    with pytest.raises(ScenarioError, match="coordination: has no effect without vehicles"):
+        load_scenario(p)
