@@ -10,11 +10,13 @@ progress along its path expressed as a virtual time):
     gamma_i' = 1 + u_i,   u_i = -k sum_j a_ij (xi_i(t_ij) - xi_j(t_ij)) - k_p lag_i
     xi_i = gamma_i - lag_i                      (the vehicle's progress, as a virtual time)
     lag_i = ((x_r, y_r) - (x, y)) . (cos psi_r, sin psi_r) / V_r     [s], at gamma_i
+            (from the navigation estimate, low-passed with time constant ``lag_tau_s``)
 
 with gamma_i' held inside [1 - max_rate, 1 + max_rate] and inside the envelope,
-v_min <= V_r(gamma_i) gamma_i' <= v_max. xi_j(t_ij) is neighbour j's last RECEIVED value,
-stamped at its send time t_ij, and it is compared with the vehicle's own xi_i at that same
-stamp (each vehicle keeps its own recent history): the disagreement then obeys exactly the
+g_min <= V_r(gamma_i) gamma_i' <= g_max, g the ground speeds along psi_r the vehicle's airspeed
+envelope allows in its estimated wind (``tracker.sim.fleet``). xi_j(t_ij) is neighbour j's
+last RECEIVED value, stamped at its send time t_ij, and it is compared with the vehicle's own
+xi_i at that same stamp (each vehicle keeps its own recent history): the disagreement then obeys exactly the
 delayed consensus of Olfati-Saber and Murray (IEEE TAC 2004), delta' = -k L delta(t - tau),
 and the nominal drift gamma' = 1 cancels. ``k_p lag_i`` slows a reference whose vehicle cannot
 keep up; through xi_i a vehicle behind its schedule pulls the others back.
@@ -75,6 +77,7 @@ class VirtualTime:
         dt_s: float,
         ticks_per_control: int,
         gamma0_s: np.ndarray | None = None,
+        lag_tau_s: float = 0.0,
     ):
         self.a, self.net = a, network
         self.k, self.k_p, self.max_rate = gain_per_s, progress_gain_per_s, max_rate
@@ -83,6 +86,10 @@ class VirtualTime:
         self.gamma_s = np.zeros(n) if gamma0_s is None else np.array(gamma0_s, float)
         self.rate = np.ones(n)
         self.xi_s = self.gamma_s.copy()
+        # the lag is low-passed (time constant lag_tau_s, 0: not at all) before it is used:
+        # it is measured through the navigation's noise at every control sample
+        self._alpha = 1.0 - math.exp(-ticks_per_control * dt_s / lag_tau_s) if lag_tau_s else 1.0
+        self.lag_s: np.ndarray | None = None
         self._history: dict[int, np.ndarray] = {}  # send tick -> every vehicle's xi then
 
     def _own_at_stamps(self, have: np.ndarray) -> np.ndarray:
@@ -100,6 +107,7 @@ class VirtualTime:
         envelope_mps: tuple[float, float] = (0.0, math.inf),
     ) -> np.ndarray:
         """The rates gamma' for ticks [k0, k0 + n_c); gamma is then at k0 + n_c."""
+        lag_s = self._filter(np.asarray(lag_s, float))
         net = self.net
         if net.due(k0):  # xi at k0 does not depend on the rate: sent first (delay 0 arrives now)
             self._send(k0, self.gamma_s - lag_s)
@@ -116,6 +124,13 @@ class VirtualTime:
         self.gamma_s = self.gamma_s + self.n_c * self.dt_s * self.rate
         self._prune(k0, have)
         return self.rate
+
+    def _filter(self, lag_s: np.ndarray) -> np.ndarray:
+        if self.lag_s is None:
+            self.lag_s = lag_s.copy()
+        else:
+            self.lag_s = self.lag_s + self._alpha * (lag_s - self.lag_s)
+        return self.lag_s
 
     def remove(self, i: int) -> None:
         """Vehicle i ended its flight: nobody waits for it any more."""

@@ -93,6 +93,7 @@ def build_fleet(scn: Scenario) -> Fleet:
         c.max_rate,
         1.0 / sim_hz,
         scn.rates.ticks_per_control,
+        lag_tau_s=c.lag_tau_s,
     )
     return Fleet(scn, vehicles, vt, net)
 
@@ -173,6 +174,23 @@ class _Flying:
             self.state = state
 
 
+ENVELOPE_MARGIN_MPS = 1.0  # V_r gamma' stays this far inside the ground speeds flyable: room
+# for the law's own correction k_x x_e (eq. 22)
+
+
+def ground_speed_range(psi_r_rad, v_min_mps, v_max_mps, wind_n_mps, wind_e_mps):
+    """(lowest, highest) ground speed along psi_r at airspeeds v_min..v_max in the wind
+    (w_par + sqrt(V^2 - w_perp^2)), each ENVELOPE_MARGIN_MPS inside; the airspeeds themselves
+    when the wind is not estimated (NaN)."""
+    if not (math.isfinite(wind_n_mps) and math.isfinite(wind_e_mps)):
+        return v_min_mps + ENVELOPE_MARGIN_MPS, v_max_mps - ENVELOPE_MARGIN_MPS
+    c, s = math.cos(psi_r_rad), math.sin(psi_r_rad)
+    par, perp = c * wind_n_mps + s * wind_e_mps, -s * wind_n_mps + c * wind_e_mps
+    lo = par + math.sqrt(max(v_min_mps * v_min_mps - perp * perp, 0.0))
+    hi = par + math.sqrt(max(v_max_mps * v_max_mps - perp * perp, 0.0))
+    return max(lo, 0.0) + ENVELOPE_MARGIN_MPS, hi - ENVELOPE_MARGIN_MPS
+
+
 def _lag_s(pose, meas) -> float:
     """The vehicle's lag on its reference [s]: the estimated position error along psi_r over
     V_r (positive: the reference is ahead)."""
@@ -200,8 +218,7 @@ def fly_fleet(
     vt, net = fleet.coordination, fleet.network
     n = len(fly)
     lag, v_r = np.zeros(n), np.zeros(n)
-    v_lo = np.array([f.v_min for f in fly])
-    v_hi = np.array([f.v_max for f in fly])
+    v_lo, v_hi = np.zeros(n), np.full(n, math.inf)
     fatal = tuple(fatal) + (KeyboardInterrupt,)
     for k0 in range(0, n_ticks + 1, n_c):
         c = k0 // n_c
@@ -216,6 +233,10 @@ def fly_fleet(
             pose = ref.pose_at_index(c * f.n_g) if vt is None else ref.pose_at(gamma[i])
             poses.append(pose)
             lag[i], v_r[i] = _lag_s(pose, f.meas), pose[3]
+            m = f.meas
+            v_lo[i], v_hi[i] = ground_speed_range(
+                pose[2], f.v_min, f.v_max, m.wind_north_mps, m.wind_east_mps
+            )
         rate = vt.update(k0, lag, v_r, (v_lo, v_hi)) if vt is not None else np.ones(n)
         for i, f in enumerate(fly):
             if poses[i] is None:

@@ -56,6 +56,7 @@ class CoordinationSpec(Frozen):
     gain_per_s: float = Field(0.5, gt=0, le=100)  # k of the consensus
     progress_gain_per_s: float = Field(1.0, ge=0, le=100)  # k_p: the vehicle's own lag
     max_rate: float = Field(0.3, gt=0, lt=1)  # |gamma' - 1| at most
+    lag_tau_s: float = Field(2.0, ge=0, le=600)  # the lag's low-pass (0: none): GPS noise
     arrival_tolerance_s: float = Field(1.0, gt=0, le=3600)  # the verdict's arrival spread
 
     @field_validator("graph", mode="before")

@@ -1,0 +1,52 @@
+"""Arrival spread of a fleet scenario over seeds, for each coordination kind and network.
+
+    python tools/fleet_sweep.py scenarios/rendezvous_4.yaml --seeds 1-10 \
+        --set coordination.loss=0.2 --set coordination.delay_s=0.2
+
+prints one row per (kind, seed): the arrival spread, the coordination error, the verdict and
+the largest rms path error, then the worst spread per kind. Every flight is a real one (JSBSim
+for a JSBSim scenario); runs one after another in this process.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+
+from tracker.flight.run import run_scenario
+from tracker.sim.scenario import load_scenario, parse_overrides
+
+
+def main(argv: list[str]) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("scenario")
+    p.add_argument("--seeds", default="1-10", help="first-last")
+    p.add_argument("--set", action="append", default=[], help="dotted.key=value")
+    p.add_argument("--kinds", default="virtual_time,none")
+    a = p.parse_args(argv)
+    first, last = (int(x) for x in a.seeds.split("-"))
+    worst: dict[str, float] = {}
+    print("kind          seed  spread_s  coord_rms_s  verdict          max_rms_path_m  wall_s")
+    for kind in a.kinds.split(","):
+        for seed in range(first, last + 1):
+            sets = parse_overrides([*a.set, f"coordination.kind={kind}", f"seed={seed}"])
+            scn = load_scenario(a.scenario, sets)
+            t0 = time.perf_counter()
+            f = run_scenario(scn, None, progress=False).summary
+            fm = f.fleet
+            spread = fm.arrival_spread_s if fm.arrival_spread_s is not None else float("inf")
+            worst[kind] = max(worst.get(kind, 0.0), spread)
+            path = max(v.metrics.rms_path_err_m for v in f.vehicles if v.metrics)
+            print(
+                f"{kind:12s}  {seed:4d}  {spread:8.3f}  {fm.coordination_rms_s:11.3f}  "
+                f"{fm.verdict:15s}  {path:14.2f}  {time.perf_counter() - t0:6.1f}",
+                flush=True,
+            )
+    for kind, s in worst.items():
+        print(f"worst arrival spread, {kind}: {s:.3f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
