@@ -13,13 +13,14 @@ progress along its path expressed as a virtual time):
             (from the navigation estimate, low-passed with time constant ``lag_tau_s``)
 
 with gamma_i' held inside [1 - max_rate, 1 + max_rate] and inside the envelope,
-g_min <= V_r(gamma_i) gamma_i' <= g_max, g the ground speeds along psi_r the vehicle's airspeed
-envelope allows in its estimated wind (``tracker.sim.fleet``). xi_j(t_ij) is neighbour j's
-last RECEIVED value, stamped at its send time t_ij, and it is compared with the vehicle's own
-xi_i at that same stamp (each vehicle keeps its own recent history): the disagreement then obeys exactly the
-delayed consensus of Olfati-Saber and Murray (IEEE TAC 2004), delta' = -k L delta(t - tau),
-and the nominal drift gamma' = 1 cancels. ``k_p lag_i`` slows a reference whose vehicle cannot
-keep up; through xi_i a vehicle behind its schedule pulls the others back.
+g_min <= V_r(gamma_i) gamma_i' <= g_max, g the ground speeds along psi_r that the vehicle's
+airspeed envelope allows in its estimated wind (``tracker.sim.fleet``). xi_j(t_ij) is
+neighbour j's last RECEIVED value, stamped at its send time t_ij, and it is compared with the
+vehicle's own xi_i at that same stamp (each vehicle keeps its own recent history): the
+disagreement then obeys exactly the delayed consensus of Olfati-Saber and Murray (IEEE TAC
+2004), delta' = -k L delta(t - tau), and the nominal drift gamma' = 1 cancels. ``k_p lag_i``
+slows a reference whose vehicle cannot keep up; through xi_i a vehicle behind its schedule
+pulls the others back.
 
 What it guarantees (the rate limits inactive, lag_i = 0, i.e. vehicles that track):
 - no delay, no loss, a connected graph: the disagreement decays as exp(-k lambda_2(L) t);
