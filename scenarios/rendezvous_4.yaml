@@ -44,13 +44,13 @@ vehicles:
         - {duration_s: 29.1666667, v_r_mps: 24.0, omega_r_radps: 0.0}
         - {duration_s: 32.7249235, v_r_mps: 24.0, omega_r_radps: -0.048}
         - {duration_s: 38.1084099, v_r_mps: 24.0, omega_r_radps: 0.0}
-  - id: uav4                # from the west: a left turn, then straight, 3.0 km; 600 m late
-    altitude_m: 380
+  - id: uav4                # from the west: a right turn into the wind, then straight, 3.0 km
+    altitude_m: 380         # and 600 m late
     initial: {tracking_error: {x_e_m: 600.0, y_e_m: 0.0, psi_e_rad: 0.0}}
     trajectory:
-      start: {x_m: 318.5, y_m: -2889.03, psi_deg: 147.2958}
+      start: {x_m: -318.5, y_m: -2889.03, psi_deg: 32.7042}
       segments:
-        - {duration_s: 23.3333333, v_r_mps: 30.0, omega_r_radps: -0.0428571429}
+        - {duration_s: 23.3333333, v_r_mps: 30.0, omega_r_radps: 0.0428571429}
         - {duration_s: 76.6666667, v_r_mps: 30.0, omega_r_radps: 0.0}
 coordination:
   kind: virtual_time

@@ -43,10 +43,35 @@ class RunLog:
 LEVELS = {1: "DEBUG", 2: "INFO", 3: "WARN", 4: "ERROR", 5: "CRITICAL"}
 
 
-def read_log(path: Path, label: str | None = None) -> RunLog:
-    """Read a uavtrack MCAP; UserError (one line) if it is not MCAP, not a uavtrack log, has
-    no readable /tracker message, or one of our topics carries another schema."""
+def fleet_ids(path: Path) -> list[str]:
+    """The vehicle ids of a fleet's log (its ``fleet`` metadata), [] for one vehicle's."""
+    try:
+        scan = LogScan(Path(path))
+        for _ in scan.messages():
+            pass
+    except (LogScanError, OSError):
+        return []
+    ids = scan.metadata.get("fleet", {}).get("vehicles", "")
+    return [v for v in ids.split(",") if v]
+
+
+def read_logs(path: Path, label: str | None = None) -> list[RunLog]:
+    """One ``RunLog`` per vehicle of the log at ``path``: a fleet's vehicles labelled
+    ``<label>/<id>`` (each from its ``/<id>/...`` topics), else the one of ``read_log``."""
+    ids = fleet_ids(path)
+    if not ids:
+        return [read_log(path, label)]
+    base = label or Path(path).parent.name or Path(path).stem
+    return [read_log(path, f"{base}/{v}", vehicle=v) for v in ids]
+
+
+def read_log(path: Path, label: str | None = None, vehicle: str | None = None) -> RunLog:
+    """Read a uavtrack MCAP (of a fleet: ``vehicle``'s topics); UserError (one line) if it is
+    not MCAP, not a uavtrack log, has no readable /tracker message, or one of our topics
+    carries another schema."""
     path = Path(path)
+    prefix = f"/{vehicle}" if vehicle else ""
+    classes = {prefix + t if t != "/events" else t: c for t, c in TOPIC_CLASSES.items()}
     try:
         scan = LogScan(path)
     except LogScanError as exc:
@@ -58,7 +83,7 @@ def read_log(path: Path, label: str | None = None) -> RunLog:
     checked: dict[int, type] = {}
     undecodable = 0
     for channel, log_time, payload in scan.messages():
-        cls = TOPIC_CLASSES.get(channel.topic)
+        cls = classes.get(channel.topic)
         if cls is None:
             continue
         if channel.id not in checked:
@@ -69,10 +94,12 @@ def read_log(path: Path, label: str | None = None) -> RunLog:
             undecodable += 1
             continue
         if cls is Log:
+            if vehicle and msg.name not in (vehicle, "uavtrack"):
+                continue  # another vehicle's
             events.append((log_time / 1e9, LEVELS.get(msg.level, "INFO"), msg.message))
         else:
             names = TRACKER_FIELDS if cls is TrackerSampleMsg else STATE_FIELDS
-            rows[channel.topic].append([getattr(msg, k) for k in names])
+            rows[channel.topic.removeprefix(prefix)].append([getattr(msg, k) for k in names])
     skipped = list(scan.problems)
     if undecodable:
         skipped.append(f"{undecodable} messages that did not decode")
@@ -89,7 +116,9 @@ def read_log(path: Path, label: str | None = None) -> RunLog:
         tracker=_cols(rows["/tracker"], TRACKER_FIELDS),
         state=_cols(rows["/aircraft/state"], STATE_FIELDS),
         events=events,
-        scenario_yaml=scan.metadata.get("scenario", {}).get("yaml", ""),
+        scenario_yaml=scan.metadata.get(f"{vehicle}/scenario" if vehicle else "scenario", {}).get(
+            "yaml", ""
+        ),
         truncated=scan.cut,
         skipped=skipped,
     )

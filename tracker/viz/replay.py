@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from tracker.errors import UserError
-from tracker.log.runlog import RunLog, read_log
+from tracker.log.runlog import RunLog, read_logs
 from tracker.outputs import check_out_file
 from tracker.viz.rrd_out import refuse_a_log, save, writing
 
@@ -284,7 +284,7 @@ def replay(targets: list[Path], rrd: Path | None = None) -> tuple[Path, list[Run
     found = find_logs(targets)
     rrd = Path(rrd) if rrd is not None else default_rrd(targets, found)
     refuse_a_log(rrd, [p for _l, p in found])  # the same file under any name (hard link too)
-    logs = [read_log(p, label) for label, p in found]
+    logs = [log for label, p in found for log in read_logs(p, label)]  # a fleet: each vehicle
     check_out_file(rrd, "--rrd")
     if len({log.label for log in logs}) != len(logs):  # two runs both called "out"
         for i, log in enumerate(logs):
