@@ -4,8 +4,9 @@
         --set coordination.loss=0.2 --set coordination.delay_s=0.2
 
 prints one row per (kind, seed): the arrival spread, the coordination error, the verdict and
-the largest rms path error, then the worst spread per kind. Every flight is a real one (JSBSim
-for a JSBSim scenario); runs one after another in this process.
+the largest rms path error, then the worst spread per kind and, with both kinds, the largest
+ratio of a vehicle's rms path error coordinated to the same vehicle's uncoordinated (same
+seed). Every flight is a real one (JSBSim for a JSBSim scenario), one after another.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ def main(argv: list[str]) -> int:
     a = p.parse_args(argv)
     first, last = (int(x) for x in a.seeds.split("-"))
     worst: dict[str, float] = {}
+    paths: dict[tuple[str, int], dict[str, float]] = {}
     print("kind          seed  spread_s  coord_rms_s  verdict          max_rms_path_m  wall_s")
     for kind in a.kinds.split(","):
         for seed in range(first, last + 1):
@@ -37,7 +39,8 @@ def main(argv: list[str]) -> int:
             fm = f.fleet
             spread = fm.arrival_spread_s if fm.arrival_spread_s is not None else float("inf")
             worst[kind] = max(worst.get(kind, 0.0), spread)
-            path = max(v.metrics.rms_path_err_m for v in f.vehicles if v.metrics)
+            paths[kind, seed] = {v.id: v.metrics.rms_path_err_m for v in f.vehicles if v.metrics}
+            path = max(paths[kind, seed].values())
             print(
                 f"{kind:12s}  {seed:4d}  {spread:8.3f}  {fm.coordination_rms_s:11.3f}  "
                 f"{fm.verdict:15s}  {path:14.2f}  {time.perf_counter() - t0:6.1f}",
@@ -45,6 +48,15 @@ def main(argv: list[str]) -> int:
             )
     for kind, s in worst.items():
         print(f"worst arrival spread, {kind}: {s:.3f} s")
+    ratios = [
+        (c / paths["none", seed][v], seed, v)
+        for (kind, seed), row in paths.items()
+        if kind == "virtual_time" and ("none", seed) in paths
+        for v, c in row.items()
+    ]
+    if ratios:
+        r, seed, v = max(ratios)
+        print(f"largest rms path error coordinated / alone: {r:.3f} ({v}, seed {seed})")
     return 0
 
 

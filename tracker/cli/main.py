@@ -140,10 +140,12 @@ def _add_design(sub: argparse._SubParsersAction) -> None:
 
 def _add_bench(sub: argparse._SubParsersAction) -> None:
     from tracker.bench import closed_loop as bench
+    from tracker.bench import fleet_cost
 
     p = sub.add_parser("bench", help="benchmark the closed loop against bare JSBSim")
     bench.add_arguments(p)
-    p.set_defaults(func=bench.run)
+    fleet_cost.add_arguments(p)  # --vehicles N: a fleet against one vehicle alone instead
+    p.set_defaults(func=lambda a: fleet_cost.run(a) if a.vehicles else bench.run(a))
 
 
 ADDERS: list[Callable[[argparse._SubParsersAction], None]] = [
