@@ -67,3 +67,13 @@ def test_rendezvous_flown_by_python_gives_each_vehicle_and_the_coordination():
     # uav4 starts 600 m (20 s of its reference) behind: the others slow down at once
     assert c["lag_s"][0, 3] == pytest.approx(600.0 / 30.0, abs=0.5)
     assert (c["rate"][5:, :3] < 1.0).all()
+
+
+def test_bench_vehicles_prints_the_fleet_cost_against_one_vehicle(capsys):
+    assert main(["bench", "--vehicles", "2", "--seconds", "2", "--repeats", "1", "--json"]) == 0
+    r = json.loads(capsys.readouterr().out)
+    assert r["vehicles"] == 2 and r["sim_seconds"] == 2.0
+    assert 0 < r["single_wall_per_vehicle_s"] and 0 < r["fleet_wall_per_vehicle_s"]
+    assert r["ratio"] == pytest.approx(
+        r["fleet_wall_per_vehicle_s"] / r["single_wall_per_vehicle_s"]
+    )
