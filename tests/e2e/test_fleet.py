@@ -236,3 +236,24 @@ def test_given_coordination_without_vehicles_when_loaded_then_it_is_refused(tmp_
     p.write_text(json.dumps(raw))
     with pytest.raises(ScenarioError, match="coordination: has no effect without vehicles"):
         load_scenario(p)
+
+
+def test_given_a_fleet_when_batched_then_each_row_holds_the_fleet_metrics(tmp_path):
+    import sqlite3
+
+    from tracker.cli.main import main
+
+    raw = copy.deepcopy(FLEET)
+    raw.update(duration_s=25, t_settle_s=5)
+    raw["montecarlo"] = {"runs": 2}
+    p = tmp_path / "fleet.yaml"
+    p.write_text(json.dumps(raw))
+    out = tmp_path / "batch"
+    assert main(["batch", str(p), "--out", str(out), "--jobs", "1", "--quiet"]) == 0
+    rows = sqlite3.connect(out / "results.sqlite").execute("select tracking, metrics from runs")
+    rows = [(t, json.loads(m)) for t, m in rows]
+    assert len(rows) == 2
+    for verdict, m in rows:
+        assert verdict in ("coordinated", "not_coordinated")
+        assert m["vehicles"] == 3 and m["messages_sent"] > 0
+        assert m["rms_path_err_m"] >= 0 and "arrival_spread_s" in m

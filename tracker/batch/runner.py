@@ -101,7 +101,7 @@ def _fill(row: dict, job: Job, scn, res, out: Path | None) -> None:
         status=s.status, reason=s.reason, metrics=m.as_dict() if m else None, tracking=s.tracking
     )
     row["setup_s"] = s.setup_s
-    cols = res.samples
+    cols = res.samples if scn.vehicles is None else None  # a fleet's row: its fleet metrics
     if cols is not None and cols["t_s"].size:
         row["series"] = _series(cols, max(1, round(scn.tracker.fc_hz / SERIES_HZ)))
         pos = np.hypot(cols["x_e_true_m"], cols["y_e_true_m"])

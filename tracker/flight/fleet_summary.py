@@ -73,6 +73,19 @@ class FleetSummary:
     def tracking_reason(self) -> str:
         return self.fleet.reason if self.fleet else "no control sample"
 
+    @property
+    def metrics(self) -> FleetRow | None:
+        """The fleet's metrics with every vehicle's worst, as one flat row (a batch's row)."""
+        return FleetRow(self) if self.fleet else None
+
+    @property
+    def law(self) -> dict:  # a batch labels a run by its law: the first vehicle's
+        return self.vehicles[0].law if self.vehicles else {"name": "", "params": {}}
+
+    @property
+    def gains(self) -> dict:
+        return self.vehicles[0].gains if self.vehicles else {}
+
     def vehicle(self, vid: str) -> VehicleSummary:
         return next(v for v in self.vehicles if v.id == vid)
 
@@ -149,3 +162,23 @@ class FleetSummary:
         return "\n".join(
             [f"{self.scenario} (seed {self.seed}, {self.coordination['kind']})"] + lines
         )
+
+
+WORST = ("rms_pos_err_m", "max_pos_err_m", "rms_path_err_m", "max_path_err_m", "rms_along_err_m")
+
+
+class FleetRow:
+    """``as_dict``: the fleet metrics and, for each of WORST, the largest over the vehicles."""
+
+    def __init__(self, s: FleetSummary):
+        self._s = s
+
+    def as_dict(self) -> dict:
+        d = self._s.fleet.as_dict()
+        d.pop("arrival_s")
+        d["min_separation_pair"] = "/".join(d["min_separation_pair"] or ())
+        ms = [v.metrics for v in self._s.vehicles if v.metrics]
+        for name in WORST:
+            d[name] = max((getattr(m, name) for m in ms), default=float("nan"))
+        d["vehicles"] = len(self._s.vehicles)
+        return d
