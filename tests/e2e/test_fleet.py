@@ -11,6 +11,7 @@ import math
 import numpy as np
 import pytest
 
+from tracker.flight.fleet_run import vehicle_topic
 from tracker.flight.run import run_scenario
 from tracker.log.reader import columns, iter_messages, raw_payloads
 from tracker.log.schema import COORDINATION_FIELDS, STATE_FIELDS
@@ -169,7 +170,8 @@ def test_given_a_fleet_log_when_read_then_metrics_recompute_from_its_truth(logge
     summary = json.loads((out / "summary.json").read_text())
     fleet_d = summary["fleet"]
     ids = ["uav1", "uav2", "uav3"]
-    st = {v: columns(log, f"/{v}/aircraft/state", STATE_FIELDS) for v in ids}
+    st = {v: vehicle_topic(log, v, "/aircraft/state") for v in ids}
+    assert set(STATE_FIELDS) <= set(st["uav1"])
     scns = vehicle_scenarios(fleet())
     for v, vs in zip(ids, scns, strict=True):  # arrival: at the sim rate, from the state
         from tracker.reference.generator import ReferenceGenerator
