@@ -11,8 +11,8 @@ import math
 import numpy as np
 import pytest
 
-from tracker.flight.fleet_run import vehicle_topic
 from tracker.flight.run import run_scenario
+from tracker.log.fleet_log import vehicle_topic
 from tracker.log.reader import columns, iter_messages, raw_payloads
 from tracker.log.schema import COORDINATION_FIELDS, STATE_FIELDS
 from tracker.sim.fleet import build_fleet, fly_fleet

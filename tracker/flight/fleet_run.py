@@ -244,21 +244,6 @@ def _summary(scn, fleet, obs, how, fm, vehicles, wall0: float, setup_s: float) -
     )
 
 
-def vehicle_topic(log: Path, vid: str, topic: str, fields=None) -> dict[str, np.ndarray]:
-    """The columns of one vehicle's topic in a fleet's run.mcap (``/<vid><topic>``, e.g.
-    ``vehicle_topic(p, "uav1", "/aircraft/state")``), every field of its message unless
-    ``fields`` names some: what a ``flight.vehicles["uav1"].topic(...)`` reads."""
-    from tracker.log.reader import columns
-    from tracker.log.sink import VEHICLE_TOPICS, topics_for
-
-    if topic not in VEHICLE_TOPICS:
-        raise ValueError(f"{topic!r} is not a vehicle's topic (one of {VEHICLE_TOPICS})")
-    name = f"/{vid}{topic}"
-    cls = topics_for((vid,))[name]
-    names = fields or [f.name for f in cls.DESCRIPTOR.fields]
-    return columns(Path(log), name, names)
-
-
 def run_fleet(
     scn: Scenario,
     out: Path | None,

@@ -10,8 +10,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
+from tracker.log.reader import columns
 from tracker.log.schema import COORDINATION_FIELDS
-from tracker.log.sink import KIND_DOUBLES, VEHICLE_TOPICS
+from tracker.log.sink import KIND_DOUBLES, VEHICLE_TOPICS, topics_for
 from tracker.log.writer import McapLogger, _doubles_frame
 from tracker.units import NS_PER_S
 
@@ -87,3 +90,15 @@ class FleetLogger:
                         float(c.lost),
                     )
                 )
+
+
+def vehicle_topic(log: Path, vid: str, topic: str, fields=None) -> dict[str, np.ndarray]:
+    """The columns of one vehicle's topic in a fleet's run.mcap (``/<vid><topic>``, e.g.
+    ``vehicle_topic(p, "uav1", "/aircraft/state")``), every field of its message unless
+    ``fields`` names some: what a ``flight.vehicles["uav1"].topic(...)`` reads."""
+    if topic not in VEHICLE_TOPICS:
+        raise ValueError(f"{topic!r} is not a vehicle's topic (one of {VEHICLE_TOPICS})")
+    name = f"/{vid}{topic}"
+    cls = topics_for((vid,))[name]
+    names = fields or [f.name for f in cls.DESCRIPTOR.fields]
+    return columns(Path(log), name, names)
