@@ -73,7 +73,7 @@ def test_bench_vehicles_prints_the_fleet_cost_against_one_vehicle(capsys):
     assert main(["bench", "--vehicles", "2", "--seconds", "2", "--repeats", "1", "--json"]) == 0
     r = json.loads(capsys.readouterr().out)
     assert r["vehicles"] == 2 and r["sim_seconds"] == 2.0
-    assert r["single_wall_per_vehicle_s"] > 0 and r["fleet_wall_per_vehicle_s"] > 0
-    assert r["ratio"] == pytest.approx(
-        r["fleet_wall_per_vehicle_s"] / r["single_wall_per_vehicle_s"]
-    )
+    for clock in ("wall", "cpu"):
+        one, many = r[f"single_{clock}_per_vehicle_s"], r[f"fleet_{clock}_per_vehicle_s"]
+        assert one > 0 and many > 0
+        assert r[f"ratio_{clock}"] == pytest.approx(many / one)

@@ -5,14 +5,17 @@ its Python autopilot, the paper's law, the paper's noise) flown by ``run_loop``;
 vehicles on circles 3 km apart flown in lock-step by ``tracker.sim.fleet`` with the
 virtual-time coordination over a complete graph (2 Hz, 0.2 s delay, 20 % loss). No log in
 either: the cost of the loop itself. Interleaved (a, f, a, f, ...) and repeated; the best of
-the repeats (interference only ever slows one) gives the wall time per vehicle-second of each
-and their ratio, f/a: what flying together costs beyond flying alone. Also the fleet's
-whole wall time for N x S vehicle-seconds, set-up (N trims) apart. Nothing asserts a time.
+the repeats (interference only ever slows one) gives the time per vehicle-second of each and
+their ratio, f/a: what flying together costs beyond flying alone, in wall time and in this
+process's CPU time (which other processes on a loaded machine do not inflate; the 1-minute
+load average is printed). Also the fleet loop's whole time for N x S vehicle-seconds, set-up
+(N trims) apart. Nothing asserts a time.
 """
 
 from __future__ import annotations
 
 import copy
+import os
 import time
 
 ROOT_SCENARIO = "low2010_auto.yaml"
@@ -41,20 +44,26 @@ def fleet_raw(n: int, seconds: float) -> dict:
     return raw
 
 
-def _single(seconds: float) -> float:
-    """Wall seconds of one vehicle's loop over ``seconds`` of flight."""
+def _timed(fn) -> tuple[float, float]:
+    """(wall, CPU) seconds of ``fn()``: the CPU time of this process is what a loaded machine
+    (other processes on its cores) does not inflate."""
+    w0, c0 = time.perf_counter(), time.process_time()
+    fn()
+    return time.perf_counter() - w0, time.process_time() - c0
+
+
+def _single(seconds: float) -> tuple[float, float]:
+    """(wall, CPU) seconds of one vehicle's loop over ``seconds`` of flight."""
     from tracker.sim.build import build
     from tracker.sim.scenario import Scenario
 
     scn = Scenario.model_validate(_raw(seconds))
     b = build(scn)
-    t0 = time.perf_counter()
-    b.fly(scn.n_ticks)
-    return time.perf_counter() - t0
+    return _timed(lambda: b.fly(scn.n_ticks))
 
 
-def _fleet(n: int, seconds: float) -> tuple[float, float]:
-    """(wall seconds of the fleet's loop, of its set-up) for n vehicles."""
+def _fleet(n: int, seconds: float) -> tuple[tuple[float, float], float]:
+    """((wall, CPU) seconds of the fleet's loop, wall seconds of its set-up) for n vehicles."""
     from tracker.sim.fleet import build_fleet, fly_fleet
     from tracker.sim.scenario import Scenario
 
@@ -62,8 +71,7 @@ def _fleet(n: int, seconds: float) -> tuple[float, float]:
     scn = Scenario.model_validate(fleet_raw(n, seconds))
     fl = build_fleet(scn)
     t1 = time.perf_counter()
-    fly_fleet(fl, scn.n_ticks)
-    return time.perf_counter() - t1, t1 - t0
+    return _timed(lambda: fly_fleet(fl, scn.n_ticks)), t1 - t0
 
 
 def bench_fleet(n: int, seconds: float, repeats: int) -> dict:
@@ -73,37 +81,31 @@ def bench_fleet(n: int, seconds: float, repeats: int) -> dict:
         f, s = _fleet(n, seconds)
         fleets.append(f)
         setups.append(s)
-    per_single = min(singles) / seconds
-    per_fleet = min(fleets) / (n * seconds)
-    return {
-        "vehicles": n,
-        "sim_seconds": seconds,
-        "repeats": repeats,
-        "single_wall_per_vehicle_s": per_single,
-        "fleet_wall_per_vehicle_s": per_fleet,
-        "ratio": per_fleet / per_single,
-        "fleet_loop_wall_s": min(fleets),
-        "fleet_setup_wall_s": min(setups),
-        "median_ratio": sorted(f / (n * s) for f, s in zip(fleets, singles, strict=True))[
-            repeats // 2
-        ],
-    }
+    out = {"vehicles": n, "sim_seconds": seconds, "repeats": repeats}
+    for i, clock in enumerate(("wall", "cpu")):
+        one = min(x[i] for x in singles) / seconds
+        many = min(x[i] for x in fleets) / (n * seconds)
+        out[f"single_{clock}_per_vehicle_s"] = one
+        out[f"fleet_{clock}_per_vehicle_s"] = many
+        out[f"ratio_{clock}"] = many / one
+        out[f"fleet_loop_{clock}_s"] = min(x[i] for x in fleets)
+    out["fleet_setup_wall_s"] = min(setups)
+    out["load_average_1min"] = os.getloadavg()[0]
+    return out
 
 
 def print_fleet(r: dict) -> None:
     n, s = r["vehicles"], r["sim_seconds"]
+    load = f"load average {r['load_average_1min']:.1f} on {os.cpu_count()} cores"
     print(f"fleet of {n} x {s:g} s (low2010_auto vehicles, virtual_time, no log), best of "
-          f"{r['repeats']}:")  # fmt: skip
-    print(
-        f"  one vehicle alone     {1000 * r['single_wall_per_vehicle_s']:.3f} ms per vehicle-second"
-    )
-    print(
-        f"  in the fleet          {1000 * r['fleet_wall_per_vehicle_s']:.3f} ms per vehicle-second"
-    )
-    print(
-        f"  ratio fleet / alone   {r['ratio']:.3f}  (median of the repeats {r['median_ratio']:.3f})"
-    )
-    print(f"  the fleet's loop      {r['fleet_loop_wall_s']:.2f} s wall for {n} x {s:g} s "
+          f"{r['repeats']}, {load}:")  # fmt: skip
+    print("                        wall                CPU (this process)")
+    for what, key in (("one vehicle alone", "single"), ("in the fleet", "fleet")):
+        w, c = 1000 * r[f"{key}_wall_per_vehicle_s"], 1000 * r[f"{key}_cpu_per_vehicle_s"]
+        print(f"  {what:20s}  {w:7.3f} ms/vehicle-s   {c:7.3f} ms/vehicle-s")
+    print(f"  ratio fleet / alone   {r['ratio_wall']:7.3f}             {r['ratio_cpu']:7.3f}")
+    print(f"  the fleet's loop      {r['fleet_loop_wall_s']:7.2f} s            "
+          f"{r['fleet_loop_cpu_s']:7.2f} s   for {n} x {s:g} s "
           f"(+ {r['fleet_setup_wall_s']:.2f} s set-up: {n} trims)")  # fmt: skip
 
 

@@ -91,14 +91,14 @@ class VirtualTime:
         # it is measured through the navigation's noise at every control sample
         self._alpha = 1.0 - math.exp(-ticks_per_control * dt_s / lag_tau_s) if lag_tau_s else 1.0
         self.lag_s: np.ndarray | None = None
-        self._history: dict[int, np.ndarray] = {}  # send tick -> every vehicle's xi then
+        # every vehicle's xi at every send tick so far (row: tick / period): a few kB a flight
+        self._history = np.zeros((64, n))
+        self._rows = np.arange(n)[:, None]
 
     def _own_at_stamps(self, have: np.ndarray) -> np.ndarray:
-        own = np.zeros_like(self.net.last_value)
-        stamps = self.net.last_stamp
-        for i, j in zip(*np.nonzero(have), strict=True):
-            own[i, j] = self._history[int(stamps[i, j])][i]
-        return own
+        """own[i, j] = xi_i at the stamp of what i last received from j (0 where nothing)."""
+        row = np.where(have, self.net.last_stamp // self.net.period_ticks, 0)
+        return np.where(have, self._history[row, self._rows], 0.0)
 
     def update(
         self,
@@ -123,7 +123,6 @@ class VirtualTime:
         for s in range(first, k0 + self.n_c, net.period_ticks):
             self._send(s, self.gamma_s + (s - k0) * self.dt_s * self.rate - lag_s)
         self.gamma_s = self.gamma_s + self.n_c * self.dt_s * self.rate
-        self._prune(k0, have)
         return self.rate
 
     def _filter(self, lag_s: np.ndarray) -> np.ndarray:
@@ -140,16 +139,11 @@ class VirtualTime:
         self.net.silence(i)
 
     def _send(self, s: int, xi: np.ndarray) -> None:
-        self._history[s] = xi
+        row = s // self.net.period_ticks
+        if row >= self._history.shape[0]:
+            self._history = np.concatenate([self._history, np.zeros_like(self._history)])
+        self._history[row] = xi
         self.net.send(s, xi)
-
-    def _prune(self, k0: int, have: np.ndarray) -> None:
-        """Forget own values no received or travelling message can refer to."""
-        oldest = k0 - self.net.delay_ticks - self.net.period_ticks
-        if have.any():
-            oldest = min(oldest, int(self.net.last_stamp[have].min()))
-        for s in [s for s in self._history if s < oldest]:
-            del self._history[s]
 
 
 def disagreement_s(values: np.ndarray) -> float:
