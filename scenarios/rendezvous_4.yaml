@@ -58,7 +58,7 @@ coordination:
   rate_hz: 2
   delay_s: 0.2
   loss: 0.2
-  gain_per_s: 0.5
+  gain_per_s: 0.3            # k lambda_max tau = 0.3 x 4 x (0.2 to 0.7 s) < pi/2
   progress_gain_per_s: 1.0
   max_rate: 0.3
   arrival_tolerance_s: 0.5
