@@ -128,6 +128,17 @@ def test_given_a_send_rate_when_flown_then_every_link_carries_rate_hz_messages_a
         sends = math.floor(25.0 * rate_hz) + 1  # t = 0 .. 25 s inclusive
         assert f.messages_sent == 6 * sends  # the complete graph of 3: 6 directed links
         assert f.messages_lost == 0
+    line = fly({"coordination.graph": "line", "coordination.loss": 0.0, **short}).summary.fleet
+    assert line.messages_sent == 4 * (math.floor(25.0 * 2.0) + 1)  # uav1-uav2-uav3: 4 links
+
+
+def test_given_a_tight_rate_limit_when_a_vehicle_is_late_then_the_others_cannot_wait_enough(
+    logged,
+):
+    res = fly({"coordination.max_rate": 0.05})
+    rate = res.samples["/coordination"]["rate"]
+    assert rate.min() >= 0.95 - 1e-12 and rate.max() <= 1.05 + 1e-12
+    assert spread(res) > 2.0 * spread(logged[0])
 
 
 def test_given_no_progress_gain_when_a_vehicle_is_late_then_its_reference_does_not_wait(logged):
@@ -193,6 +204,8 @@ def test_given_a_fleet_log_when_read_then_metrics_recompute_from_its_truth(logge
     assert list(pair) == fleet_d["min_separation_pair"]
     c = columns(log, "/coordination", COORDINATION_FIELDS)
     assert c["lost"].max() == fleet_d["messages_lost"] > 0
+    first = c["t_s"][np.argmax(c["delivered"] > 0)]  # the messages of t = 0 arrive after delay_s
+    assert first == pytest.approx(0.2)
     xi = c["xi_s"].reshape(-1, 3)
     w = c["t_s"].reshape(-1, 3)[:, 0] >= 20.0
     err = np.ptp(xi[w], axis=1)

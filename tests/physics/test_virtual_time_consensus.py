@@ -157,3 +157,22 @@ def test_given_a_sampled_circle_when_read_between_samples_then_it_is_the_closed_
     gen = ReferenceGenerator(0.0, 0.0, 0.3, seg, 5.0, "rk4")
     p = gen.advance(37)  # at a sample time: the generator's own pose, exactly
     assert ref.pose_at(37 / 5.0)[:3] == (p.x_m, p.y_m, p.psi_rad)
+
+
+def test_given_a_noisy_lag_when_low_passed_then_the_rate_noise_shrinks_as_the_filter_predicts():
+    """A first-order low-pass y += a (x - y) of white noise leaves sqrt(a / (2 - a)) of its
+    standard deviation; with one vehicle (no neighbours) u = -k_p lag_f exactly."""
+    rng = np.random.default_rng(1)
+    n_c, sigma, k_p = 24, 0.12, 1.0  # the 5 Hz control period; GPS noise of 3 m at 25 m/s
+    spreads = {}
+    for tau in (0.0, 2.0):
+        a = np.zeros((1, 1))
+        net = Network(a, 60, 24, 0.0, np.random.default_rng(0))
+        vt = VirtualTime(a, net, 0.5, k_p, 0.9, 1 / SIM_HZ, n_c, lag_tau_s=tau)
+        rates = [
+            vt.update(k * n_c, rng.normal(0.0, sigma, 1), np.full(1, 25.0))[0] for k in range(20000)
+        ]
+        spreads[tau] = np.std(rates[100:])
+    alpha = 1 - math.exp(-n_c / SIM_HZ / 2.0)
+    assert spreads[0.0] == pytest.approx(k_p * sigma, rel=0.03)
+    assert spreads[2.0] / spreads[0.0] == pytest.approx(math.sqrt(alpha / (2 - alpha)), rel=0.1)
