@@ -230,6 +230,10 @@ def test_given_the_same_seed_when_a_fleet_flies_twice_then_the_log_is_bit_identi
         ({"vehicles.2.initial.tracking_error.x_e_m": 1e9}, "vehicles.2.initial"),
         ({"vehicles.0.tracker": {"fc_hz": 2.5}}, "vehicles.0.tracker.fc_hz: a fleet shares"),
         ({"vehicles.0.colour": "red"}, "vehicles.0.colour"),
+        (
+            {"montecarlo": {"initial_error": {"x_e_m": {"dist": "normal", "std": 5.0}}}},
+            "montecarlo.initial_error: has no effect on the vehicles that give",
+        ),
     ],
 )
 def test_given_bad_fleet_keys_when_loaded_then_one_line_names_the_key(tmp_path, change, message):

@@ -69,6 +69,14 @@ def check_vehicles(scn) -> None:
     except ValidationError as exc:
         i = _failing(scn)
         raise ValueError(f"vehicles.{i} ({scn.vehicles[i].id}): {first_error(exc)}") from None
+    mc = scn.montecarlo
+    if mc is not None and mc.initial_error != type(mc.initial_error)():
+        given = [v.id for v in scn.vehicles if v.initial is not None]
+        if given:
+            raise ValueError(
+                f"montecarlo.initial_error: has no effect on the vehicles that give their own "
+                f"initial ({', '.join(given)}): it disperses the top level's"
+            )
     for i, vs in enumerate(scns):
         if vs.tracker.fc_hz != scn.tracker.fc_hz:
             raise ValueError(
