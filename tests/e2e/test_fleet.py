@@ -276,3 +276,14 @@ def test_given_a_fleet_when_batched_then_each_row_holds_the_fleet_metrics(tmp_pa
         assert verdict in ("coordinated", "not_coordinated")
         assert m["vehicles"] == 3 and m["messages_sent"] > 0
         assert m["rms_path_err_m"] >= 0 and "arrival_spread_s" in m
+
+
+def test_given_a_resolved_fleet_scenario_when_loaded_again_then_every_vehicle_is_the_same(
+    tmp_path,
+):
+    scn = fleet({"tracker.law": "low2010_wind", "vehicles.1.tracker": {"fc_hz": 5}})
+    p = tmp_path / "resolved.yaml"
+    p.write_text(scn.to_yaml())
+    again = load_scenario(p)
+    assert vehicle_scenarios(again) == vehicle_scenarios(scn)
+    assert vehicle_scenarios(again)[1].tracker.law.kind == "low2010_wind"  # not the default

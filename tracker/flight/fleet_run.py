@@ -133,6 +133,9 @@ def _fly(fleet: Fleet, obs: _Observed, bar: Progress) -> tuple[str, int, str]:
     except LogWriterError as exc:
         return "error", EXIT_FAILED, str(exc)
     except KeyboardInterrupt:
+        for v in fleet.vehicles:
+            if v.status == "flying":
+                v.status = "interrupted"
         return "interrupted", EXIT_INTERRUPTED, "interrupted (Ctrl-C)"
     except Exception as exc:
         log.exception("fleet flight crashed")

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import Literal
 
-from pydantic import Field, field_validator
+from pydantic import BaseModel, Field, field_validator, model_serializer
 
 from tracker.config import Frozen
 from tracker.sim.nav_sections import NavigationSpec
@@ -39,8 +39,20 @@ class VehicleSpec(Frozen):
     navigation: NavigationSpec | None = None
 
     def overrides(self) -> dict:
-        """The keys this vehicle gives, as the raw mapping it was written with."""
-        return self.model_dump(mode="json", exclude_unset=True, exclude={"id"})
+        """The keys this vehicle gives, as the raw mapping it was written with (a section's
+        keys it did not give are not there: they come from the top level)."""
+        out = {}
+        for k in sorted(self.model_fields_set - {"id"}, key=list(type(self).model_fields).index):
+            v = getattr(self, k)
+            out[k] = (
+                v.model_dump(mode="json", exclude_unset=True) if isinstance(v, BaseModel) else v
+            )
+        return out
+
+    @model_serializer(mode="plain")
+    def _as_given(self) -> dict:
+        """Dumped as written, so that a resolved scenario loads back into the same fleet."""
+        return {"id": self.id, **self.overrides()}
 
 
 class CoordinationSpec(Frozen):
