@@ -80,7 +80,7 @@ class _Observed:
 
 
 def _observe(fleet: Fleet, out: Path | None) -> _Observed:
-    scn, n = fleet.scenario, len(fleet.vehicles)
+    scn = fleet.scenario
     expect = round(scn.duration_s * scn.tracker.fc_hz) + 2
     obs = _Observed([], [], CoordinationRecorder(), None, [])
     if out is not None:
@@ -104,7 +104,6 @@ def _observe(fleet: Fleet, out: Path | None) -> _Observed:
             obs.views.append(view)
         obs.rec.append(rec)
         obs.bank.append(bank)
-    del n
     return obs
 
 
