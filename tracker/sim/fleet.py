@@ -127,13 +127,25 @@ class _Flying:
         self.alt_m = b.loop.altitude_cmd_m
         self.state = b.initial
         self.psi_cmd_prev = b.initial.psi_rad
-        self.meas = self.meas_prev = self.out = self.cmd = None
+        self.meas = self.meas_prev = self.out = self.cmd = self.pose = None
         self.on_control = [o.on_control for o in v.observers]
         self.on_tick = [o.on_tick for o in v.observers if o.per_tick]
         self.aircraft = b.aircraft
         self.v_min, self.v_max = b.envelope.v_min_mps, b.envelope.v_max_mps
         r = v.scenario.rates
         self.n_g, self.gen_dt = r.gen_steps_per_control, 1.0 / r.fs_hz
+
+    def sense(self, c: int, gamma_s: float | None) -> tuple[float, float, float, float]:
+        """Measure, and read the reference at gamma_s (None: at generator step c n_g, on t):
+        (lag [s], V_r, the ground speeds the envelope allows along psi_r)."""
+        self.meas = m = self.nav.measure(self.state)
+        ref = self.v.reference
+        pose = ref.pose_at_index(c * self.n_g) if gamma_s is None else ref.pose_at(gamma_s)
+        self.pose = pose
+        lo, hi = ground_speed_range(
+            pose[2], self.v_min, self.v_max, m.wind_north_mps, m.wind_east_mps
+        )
+        return _lag_s(pose, m), pose[3], lo, hi
 
     def control(self, ref: ReferencePose) -> None:
         meas = self.meas
@@ -217,34 +229,26 @@ def fly_fleet(
             raise ValueError(f"vehicle {f.v.id}: the control period must be whole aircraft steps")
     vt, net = fleet.coordination, fleet.network
     n = len(fly)
-    lag, v_r = np.zeros(n), np.zeros(n)
+    lag, v_r, ones = np.zeros(n), np.zeros(n), np.ones(n)
     v_lo, v_hi = np.zeros(n), np.full(n, math.inf)
     fatal = tuple(fatal) + (KeyboardInterrupt,)
     for k0 in range(0, n_ticks + 1, n_c):
         c = k0 // n_c
         gamma = vt.gamma_s.copy() if vt is not None else None
-        poses = []
+        # Python floats from here on: numpy scalars would slow every sum of the law below
+        gammas = gamma.tolist() if gamma is not None else None
+        for i, f in enumerate(fly):
+            if f.v.status == FLYING:
+                lag[i], v_r[i], v_lo[i], v_hi[i] = f.sense(c, gammas[i] if gammas else None)
+        rate = vt.update(k0, lag, v_r, (v_lo, v_hi)) if vt is not None else ones
+        r = rate.tolist()
         for i, f in enumerate(fly):
             if f.v.status != FLYING:
-                poses.append(None)
                 continue
-            f.meas = f.nav.measure(f.state)
-            ref = f.v.reference
-            pose = ref.pose_at_index(c * f.n_g) if vt is None else ref.pose_at(gamma[i])
-            poses.append(pose)
-            lag[i], v_r[i] = _lag_s(pose, f.meas), pose[3]
-            m = f.meas
-            v_lo[i], v_hi[i] = ground_speed_range(
-                pose[2], f.v_min, f.v_max, m.wind_north_mps, m.wind_east_mps
-            )
-        rate = vt.update(k0, lag, v_r, (v_lo, v_hi)) if vt is not None else np.ones(n)
-        for i, f in enumerate(fly):
-            if poses[i] is None:
-                continue
-            x, y, psi, v, w = poses[i]
+            x, y, psi, v, w = f.pose
             try:
                 t_s = c * f.n_g * f.gen_dt  # the control instant, on the generator's clock
-                f.control(ReferencePose(t_s, x, y, psi, v * rate[i], w * rate[i]))
+                f.control(ReferencePose(t_s, x, y, psi, v * r[i], w * r[i]))
                 f.ticks(k0, k0 + n_c)
             except Diverged as exc:
                 _drop(fleet, i, DIVERGED, str(exc), exc.t_s)
