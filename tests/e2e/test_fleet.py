@@ -287,3 +287,13 @@ def test_given_a_resolved_fleet_scenario_when_loaded_again_then_every_vehicle_is
     again = load_scenario(p)
     assert vehicle_scenarios(again) == vehicle_scenarios(scn)
     assert vehicle_scenarios(again)[1].tracker.law.kind == "low2010_wind"  # not the default
+
+
+def test_given_a_vehicle_whose_profile_cannot_load_when_loaded_then_one_line_names_it(tmp_path):
+    raw = copy.deepcopy(FLEET)
+    raw["aircraft"] = "aerosonde"
+    raw["vehicles"][1]["profile"] = str(tmp_path / "missing.yaml")
+    p = tmp_path / "f.yaml"
+    p.write_text(json.dumps(raw))
+    with pytest.raises(ScenarioError, match=r"uav2: profile: "):
+        load_scenario(p)

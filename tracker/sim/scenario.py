@@ -264,11 +264,15 @@ def load_scenario(path: str | Path, overrides: list[tuple[str, object]] = ()) ->
         raise ScenarioError(f"{path}: {first_error(exc)}") from None
     except RecursionError:
         raise ScenarioError(f"{path}: nested too deeply to be a scenario") from None
-    if scn.aircraft != "kinematic":  # its profile loads, here: a batch refuses it whole
-        from tracker.sim.plant_jsbsim import load_scenario_profile
+    from tracker.sim.fleet_scenario import vehicle_scenarios
+
+    each = [scn] if scn.vehicles is None else vehicle_scenarios(scn)  # a fleet: every vehicle's
+    for one in (s for s in each if s.aircraft != "kinematic"):  # its profile loads, here: a
+        from tracker.sim.plant_jsbsim import load_scenario_profile  # batch refuses it whole
 
         try:
-            load_scenario_profile(scn)
+            load_scenario_profile(one)
         except ScenarioError as exc:
-            raise ScenarioError(f"{path}: {exc}") from None
+            where = f"{one.name.rpartition('/')[2]}: " if scn.vehicles is not None else ""
+            raise ScenarioError(f"{path}: {where}{exc}") from None
     return scn
