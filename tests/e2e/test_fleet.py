@@ -257,7 +257,7 @@ def test_given_coordination_without_vehicles_when_loaded_then_it_is_refused(tmp_
         load_scenario(p)
 
 
-def test_given_a_fleet_when_batched_then_each_row_holds_the_fleet_metrics(tmp_path):
+def test_given_a_fleet_when_batched_then_each_row_holds_the_fleet_metrics(tmp_path, capsys):
     import sqlite3
 
     from tracker.cli.main import main
@@ -268,7 +268,8 @@ def test_given_a_fleet_when_batched_then_each_row_holds_the_fleet_metrics(tmp_pa
     p = tmp_path / "fleet.yaml"
     p.write_text(json.dumps(raw))
     out = tmp_path / "batch"
-    assert main(["batch", str(p), "--out", str(out), "--jobs", "1", "--quiet"]) == 0
+    assert main(["batch", str(p), "--out", str(out), "--jobs", "1"]) == 0
+    assert "tracking: coordinated " in capsys.readouterr().out  # the fleet verdicts counted
     rows = sqlite3.connect(out / "results.sqlite").execute("select tracking, metrics from runs")
     rows = [(t, json.loads(m)) for t, m in rows]
     assert len(rows) == 2

@@ -289,8 +289,11 @@ def execute(p: Plan, *, jobs: int = 1, client=None, progress: bool = True) -> di
 
 
 def tracking_counts(rows: list[dict]) -> dict[str, int]:
-    """Runs per tracking verdict, every verdict listed; "none" for runs without one."""
+    """Runs per tracking verdict (a fleet's: its verdicts), every one listed; "none": none."""
+    from tracker.sim.fleet_metrics import COORDINATED, LOST, NOT_COORDINATED
     from tracker.sim.verdict import VERDICTS
 
     c = Counter(r.get("tracking") or "none" for r in rows)
-    return {v: c.get(v, 0) for v in VERDICTS} | ({"none": c["none"]} if c["none"] else {})
+    fleet = any(k in (COORDINATED, NOT_COORDINATED) for k in c)
+    listed = (COORDINATED, NOT_COORDINATED, LOST) if fleet else VERDICTS
+    return {v: c.get(v, 0) for v in listed} | ({"none": c["none"]} if c["none"] else {})
