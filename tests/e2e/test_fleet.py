@@ -1,6 +1,7 @@
 """A fleet in one scenario on the kinematic aircraft: lock-step flights that are each
-vehicle's own, coordination that makes a late vehicle's fleet arrive together, one log with
-every vehicle's topics from which the fleet metrics are recomputed, and bad fleet keys."""
+vehicle's own, coordination that makes a late vehicle's fleet arrive together, every
+coordination key acting, one vehicle's divergence ending it alone, and bad fleet keys (the
+log and records: tests/e2e/test_fleet_log.py)."""
 
 from __future__ import annotations
 
@@ -11,73 +12,23 @@ import math
 import numpy as np
 import pytest
 
+from tests.helpers.fleet import FLEET, V_R, fleet, fly, spread
 from tracker.flight.run import run_scenario
-from tracker.log.fleet_log import vehicle_topic
-from tracker.log.reader import columns, iter_messages, raw_payloads
-from tracker.log.schema import COORDINATION_FIELDS, STATE_FIELDS
 from tracker.sim.fleet import build_fleet, fly_fleet
-from tracker.sim.fleet_metrics import arrival_time_s, min_separation
 from tracker.sim.fleet_scenario import vehicle_scenarios
-from tracker.sim.scenario import Scenario, ScenarioError, _set_dotted, load_scenario
-
-V_R = 30.0  # near the kinematic aircraft's 35 m/s ceiling: 300 m cannot be made up in 40 s
-LINE = {"segments": [{"duration_s": 40, "v_r_mps": V_R}]}
-FLEET = {
-    "aircraft": "kinematic",
-    "duration_s": 60,
-    "seed": 7,
-    "t_settle_s": 20,
-    "navigation": {"gps": {"sigma_x_m": 1.0, "sigma_y_m": 1.0}},
-    "tracker": {"gains": {"k_x": 0.3, "k_y": 0.005}},
-    "vehicles": [
-        {
-            "id": "uav1",
-            "initial": {"tracking_error": {"x_e_m": 0.0}},
-            "trajectory": {"start": {"psi_deg": 0.0}, **LINE},
-        },
-        {
-            "id": "uav2",
-            "altitude_m": 330,
-            "initial": {"tracking_error": {"x_e_m": 300.0}},  # 300 m behind its reference
-            "trajectory": {"start": {"y_m": 300.0, "psi_deg": 0.0}, **LINE},
-        },
-        {
-            "id": "uav3",
-            "altitude_m": 360,
-            "initial": {"tracking_error": {"x_e_m": 0.0}},
-            "trajectory": {"start": {"y_m": 600.0, "psi_deg": 0.0}, **LINE},
-        },
-    ],
-    "coordination": {"kind": "virtual_time", "rate_hz": 2, "delay_s": 0.2, "loss": 0.2},
-}
-
-
-def fleet(changes: dict | None = None) -> Scenario:
-    raw = copy.deepcopy(FLEET)
-    for k, v in (changes or {}).items():
-        _set_dotted(raw, k, v)
-    return Scenario.model_validate(raw)
-
-
-def fly(changes=None, out=None):
-    return run_scenario(fleet(changes), out, progress=False, keep_samples=True)
+from tracker.sim.scenario import ScenarioError, _set_dotted, load_scenario
 
 
 @pytest.fixture(scope="module")
-def logged(tmp_path_factory):
-    """The coordinated fleet, flown once for the tests that read it, with its log."""
-    out = tmp_path_factory.mktemp("fleet") / "run"
-    return fly({"log.state_hz": 30}, out=out), out
+def coordinated():
+    """The fleet as written (virtual_time), flown once for the tests that read it."""
+    return fly()
 
 
 @pytest.fixture(scope="module")
 def alone():
     """The same fleet uncoordinated (``none``)."""
     return fly({"coordination.kind": "none"})
-
-
-def spread(res) -> float:
-    return res.summary.fleet.arrival_spread_s
 
 
 def test_given_coordination_none_when_the_fleet_flies_then_each_vehicle_flies_its_own_flight(
@@ -97,9 +48,9 @@ def test_given_coordination_none_when_the_fleet_flies_then_each_vehicle_flies_it
 
 
 def test_given_a_late_vehicle_when_coordinated_then_the_fleet_waits_and_arrives_together(
-    alone, logged
+    alone, coordinated
 ):
-    none, vt = alone, logged[0]
+    none, vt = alone, coordinated
     late_s = 300.0 / V_R  # uncoordinated it can only make up 5 m/s of its 10 s of lag
     assert spread(none) > 0.25 * late_s
     assert none.summary.fleet.verdict == "not_coordinated"
@@ -133,16 +84,18 @@ def test_given_a_send_rate_when_flown_then_every_link_carries_rate_hz_messages_a
 
 
 def test_given_a_tight_rate_limit_when_a_vehicle_is_late_then_the_others_cannot_wait_enough(
-    logged,
+    coordinated,
 ):
     res = fly({"coordination.max_rate": 0.05})
     rate = res.samples["/coordination"]["rate"]
     assert rate.min() >= 0.95 - 1e-12 and rate.max() <= 1.05 + 1e-12
-    assert spread(res) > 2.0 * spread(logged[0])
+    assert spread(res) > 2.0 * spread(coordinated)
 
 
-def test_given_no_progress_gain_when_a_vehicle_is_late_then_its_reference_does_not_wait(logged):
-    wait, run_away = logged[0], fly({"coordination.progress_gain_per_s": 0.0})
+def test_given_no_progress_gain_when_a_vehicle_is_late_then_its_reference_does_not_wait(
+    coordinated,
+):
+    wait, run_away = coordinated, fly({"coordination.progress_gain_per_s": 0.0})
     waits, runs = (r.summary.vehicle("uav2").metrics.max_pos_err_m for r in (wait, run_away))
     assert runs > 2.0 * waits
 
@@ -170,54 +123,6 @@ def test_given_one_vehicle_that_diverges_when_flying_then_only_its_flight_ends()
     assert seen[-1].alive.tolist() == [True, False, True]
     # nobody waits for the vehicle that is gone: the two left agree
     assert abs(seen[-1].xi_s[0] - seen[-1].xi_s[2]) < 0.5
-
-
-def test_given_a_fleet_log_when_read_then_metrics_recompute_from_its_truth(logged):
-    res, out = logged
-    log = out / "run.mcap"
-    topics = {t for t, _, _ in iter_messages(log)}
-    assert {"/uav1/tracker", "/uav2/aircraft/state", "/uav3/navigation", "/coordination"} <= topics
-    assert "/tracker" not in topics and "/aircraft/state" not in topics
-    summary = json.loads((out / "summary.json").read_text())
-    fleet_d = summary["fleet"]
-    ids = ["uav1", "uav2", "uav3"]
-    st = {v: vehicle_topic(log, v, "/aircraft/state") for v in ids}
-    assert set(STATE_FIELDS) <= set(st["uav1"])
-    scns = vehicle_scenarios(fleet())
-    for v, vs in zip(ids, scns, strict=True):  # arrival: at the sim rate, from the state
-        from tracker.reference.generator import ReferenceGenerator
-
-        t = vs.trajectory
-        gen = ReferenceGenerator(
-            t.start.x_m, t.start.y_m, math.radians(t.start.psi_deg), vs.segments(), t.fs_hz
-        )
-        end = gen.advance(round(40.0 * t.fs_hz))
-        arr = arrival_time_s(st[v]["t_s"], st[v]["x_m"], st[v]["y_m"], end[1:4], 100.0)
-        assert arr == pytest.approx(fleet_d["arrival_s"][v], abs=1 / 5.0)
-        assert summary["vehicles"][ids.index(v)]["arrival_s"] == fleet_d["arrival_s"][v]
-    t = st["uav1"]["t_s"]
-    pos = np.stack(
-        [np.column_stack([st[v]["x_m"], st[v]["y_m"], st[v]["altitude_m"]]) for v in ids], 1
-    )
-    d, _, pair = min_separation(t, pos, ids)
-    assert d == pytest.approx(fleet_d["min_separation_m"], abs=0.5)
-    assert list(pair) == fleet_d["min_separation_pair"]
-    c = columns(log, "/coordination", COORDINATION_FIELDS)
-    assert c["lost"].max() == fleet_d["messages_lost"] > 0
-    first = c["t_s"][np.argmax(c["delivered"] > 0)]  # the messages of t = 0 arrive after delay_s
-    assert first == pytest.approx(0.2)
-    xi = c["xi_s"].reshape(-1, 3)
-    w = c["t_s"].reshape(-1, 3)[:, 0] >= 20.0
-    err = np.ptp(xi[w], axis=1)
-    assert np.sqrt(np.mean(err**2)) == pytest.approx(fleet_d["coordination_rms_s"], rel=1e-9)
-    assert summary["verdict"] == res.summary.tracking == "coordinated"
-
-
-def test_given_the_same_seed_when_a_fleet_flies_twice_then_the_log_is_bit_identical(tmp_path):
-    short = {"duration_s": 25, "t_settle_s": 5}
-    fly(short, tmp_path / "a")
-    fly(short, tmp_path / "b")
-    assert raw_payloads(tmp_path / "a" / "run.mcap") == raw_payloads(tmp_path / "b" / "run.mcap")
 
 
 @pytest.mark.parametrize(
@@ -255,39 +160,6 @@ def test_given_coordination_without_vehicles_when_loaded_then_it_is_refused(tmp_
     p.write_text(json.dumps(raw))
     with pytest.raises(ScenarioError, match="coordination: has no effect without vehicles"):
         load_scenario(p)
-
-
-def test_given_a_fleet_when_batched_then_each_row_holds_the_fleet_metrics(tmp_path, capsys):
-    import sqlite3
-
-    from tracker.cli.main import main
-
-    raw = copy.deepcopy(FLEET)
-    raw.update(duration_s=25, t_settle_s=5)
-    raw["montecarlo"] = {"runs": 2}
-    p = tmp_path / "fleet.yaml"
-    p.write_text(json.dumps(raw))
-    out = tmp_path / "batch"
-    assert main(["batch", str(p), "--out", str(out), "--jobs", "1"]) == 0
-    assert "tracking: coordinated " in capsys.readouterr().out  # the fleet verdicts counted
-    rows = sqlite3.connect(out / "results.sqlite").execute("select tracking, metrics from runs")
-    rows = [(t, json.loads(m)) for t, m in rows]
-    assert len(rows) == 2
-    for verdict, m in rows:
-        assert verdict in ("coordinated", "not_coordinated")
-        assert m["vehicles"] == 3 and m["messages_sent"] > 0
-        assert m["rms_path_err_m"] >= 0 and "arrival_spread_s" in m
-
-
-def test_given_a_resolved_fleet_scenario_when_loaded_again_then_every_vehicle_is_the_same(
-    tmp_path,
-):
-    scn = fleet({"tracker.law": "low2010_wind", "vehicles.1.tracker": {"fc_hz": 5}})
-    p = tmp_path / "resolved.yaml"
-    p.write_text(scn.to_yaml())
-    again = load_scenario(p)
-    assert vehicle_scenarios(again) == vehicle_scenarios(scn)
-    assert vehicle_scenarios(again)[1].tracker.law.kind == "low2010_wind"  # not the default
 
 
 def test_given_a_vehicle_whose_profile_cannot_load_when_loaded_then_one_line_names_it(tmp_path):

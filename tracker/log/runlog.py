@@ -44,15 +44,17 @@ LEVELS = {1: "DEBUG", 2: "INFO", 3: "WARN", 4: "ERROR", 5: "CRITICAL"}
 
 
 def fleet_ids(path: Path) -> list[str]:
-    """The vehicle ids of a fleet's log (its ``fleet`` metadata), [] for one vehicle's."""
+    """The vehicle ids of a fleet's log (its ``/<id>/tracker`` channels, in their order), []
+    for one vehicle's. From the summary section; a log cut before it is scanned whole."""
     try:
         scan = LogScan(Path(path))
-        for _ in scan.messages():
-            pass
+        if not scan.channels:
+            for _ in scan.messages():
+                pass
     except (LogScanError, OSError):
         return []
-    ids = scan.metadata.get("fleet", {}).get("vehicles", "")
-    return [v for v in ids.split(",") if v]
+    topics = [c.topic for c in sorted(scan.channels.values(), key=lambda c: c.id)]
+    return [t[1 : -len("/tracker")] for t in topics if t.endswith("/tracker") and t != "/tracker"]
 
 
 def read_logs(path: Path, label: str | None = None) -> list[RunLog]:

@@ -23,9 +23,8 @@ from tracker.sim.sections import (
     TrajectorySpec,
 )
 
-MAX_VEHICLES = 64  # one JSBSim each, in one process: 64 x 600 s is ~2 min of wall time
+MAX_VEHICLES = 64  # one JSBSim each, in one process: 64 x 600 s is ~1 min of CPU time
 MAX_DELAY_S = 60.0  # a minute-old coordination message is a broken link
-FLEET_KEYS = ("aircraft", "profile", "altitude_m", "initial", "trajectory", "tracker", "navigation")
 
 
 class VehicleSpec(Frozen):
