@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from tracker.batch.design_map import RulePoint
 from tracker.laws.stability import InnerLoop, TrackingLoop
+from tracker.sim.kinds import aircraft_kind
 from tracker.units import HZ_TO_RADPS
 
 
@@ -34,7 +35,7 @@ def inner_loops(scn, rule: RulePoint) -> tuple[InnerLoop, InnerLoop, str]:
     nearest V_r, else first-order loops of the design's bandwidths."""
     from aircraft.kinematic import inner_loop_tf
 
-    if scn.aircraft == "kinematic":
+    if "kinematic" in aircraft_kind(scn.aircraft).acts_on:  # its own inner loops
         k = scn.kinematic
         loops = []
         for bw in (k.airspeed_bw_hz, k.heading_bw_hz):

@@ -35,6 +35,7 @@ from tracker.flight.run import run_scenario
 from tracker.outputs import check_out_dir, make_out_dir
 from tracker.sim.build import build
 from tracker.sim.dispersions import MAX_RUNS, MonteCarloSpec
+from tracker.sim.fleet_metrics import COORDINATED, LOST, NOT_COORDINATED
 from tracker.sim.kinds import aircraft_kind
 from tracker.sim.path_error import path_errors
 from tracker.sim.registry import law_entry
@@ -111,7 +112,7 @@ def _fill(row: dict, job: Job, scn, res, out: Path | None) -> None:
         status=s.status, reason=s.reason, metrics=m.as_dict() if m else None, tracking=s.tracking
     )
     row["setup_s"] = s.setup_s
-    cols = res.samples
+    cols = res.samples if scn.vehicles is None else None  # a fleet's row: its fleet metrics
     if cols is not None and cols["t_s"].size:
         row["series"] = _series(cols, max(1, round(scn.tracker.fc_hz / SERIES_HZ)), scn)
         pos = np.hypot(cols["x_e_true_m"], cols["y_e_true_m"])
@@ -282,6 +283,8 @@ def execute(p: Plan, *, jobs: int = 1, client=None, progress: bool = True, run=r
 
 
 def tracking_counts(rows: list[dict]) -> dict[str, int]:
-    """Runs per tracking verdict, every verdict listed; "none" for runs without one."""
+    """Runs per tracking verdict (a fleet's: its verdicts), every one listed; "none": none."""
     c = Counter(r.get("tracking") or "none" for r in rows)
-    return {v: c.get(v, 0) for v in VERDICTS} | ({"none": c["none"]} if c["none"] else {})
+    fleet = any(k in (COORDINATED, NOT_COORDINATED) for k in c)
+    listed = (COORDINATED, NOT_COORDINATED, LOST) if fleet else VERDICTS
+    return {v: c.get(v, 0) for v in listed} | ({"none": c["none"]} if c["none"] else {})

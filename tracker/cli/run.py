@@ -24,6 +24,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     overrides = parse_overrides(args.set) + ([("seed", args.seed)] if args.seed is not None else [])
     scn = api.load_scenario(args.scenario, overrides)
     out = Path(args.out) if args.out else Path("runs") / Path(args.scenario).stem
+    if scn.vehicles is not None:  # a fleet: one row per vehicle
+        return _run_fleet(args, scn, out)
     try:
         flight = api.fly(
             scn,
@@ -44,6 +46,20 @@ def _cmd_run(args: argparse.Namespace) -> int:
         what = s.reason or f"the flight {s.status}, but not all its files were written"
         say(f"uavtrack-sim: error: {what}{lost}", sys.stderr)
     return status
+
+
+def _run_fleet(args: argparse.Namespace, scn, out: Path) -> int:
+    """A fleet scenario (``vehicles:``): its table has one row per vehicle."""
+    from tracker.flight.run import run_scenario
+
+    res = run_scenario(scn, out, progress=not args.quiet, force=args.force)
+    if not args.quiet:
+        say(res.summary.text(), sys.stdout)
+    if res.unwritten or res.fault:  # the log or the folder failed: one line, whatever --quiet
+        lost = f"; not written: {', '.join(res.unwritten)}" if res.unwritten else ""
+        what = res.summary.reason or f"the flight {res.status}, but not all its files were written"
+        say(f"uavtrack-sim: error: {what}{lost}", sys.stderr)
+    return res.exit_code
 
 
 def say(text: str, stream) -> None:

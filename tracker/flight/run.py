@@ -237,8 +237,14 @@ def run_scenario(
     untrimmable start) is found before anything is written. ``on_warning(line)``: each
     design warning (violations, then ``marginal`` ones), called BEFORE the flight starts.
     SIGTERM and SIGHUP end it as Ctrl-C does (``tracker.flight.signals``); ``out`` is locked
-    against another run while its files are written (``tracker.flight.outdir``)."""
+    against another run while its files are written (``tracker.flight.outdir``). A fleet
+    (``vehicles:``) is flown by ``tracker.flight.fleet_run.run_fleet`` (its summary a
+    ``FleetSummary``)."""
     with interrupting() as trap:
+        if scn.vehicles is not None:
+            from tracker.flight.fleet_run import run_fleet
+
+            return run_fleet(scn, out, progress=progress, force=force, keep_samples=keep_samples)
         return _run(scn, out, trap, progress, figure, force, keep_samples, memory_log, on_warning)
 
 

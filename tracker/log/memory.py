@@ -30,8 +30,8 @@ class MemoryMcapLogger(McapLogger):
         self.data: bytes | None = None
         super().__init__(Path("run.mcap"), sim_hz, state_every, pose_every, ref_altitude_m)
 
-    def _start(self) -> None:
-        self._proc = None
+    def _start(self, vehicles: tuple[str, ...]) -> None:
+        self._proc = None  # no writer process: the frames stay here
         self._pipe = None
 
     def wait_ready(self) -> None:

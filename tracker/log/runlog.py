@@ -81,6 +81,30 @@ class _Leaf:
     combine: Callable | None = None  # arrays of ``paths`` -> the column (else: the one path)
 
 
+def fleet_ids(path: Path) -> list[str]:
+    """The vehicle ids of a fleet's log (its ``/<id>/tracker`` channels, in their order), []
+    for one vehicle's. From the summary section; a log cut before it is scanned whole."""
+    try:
+        scan = LogScan(Path(path))
+        if not scan.channels:
+            for _ in scan.messages():
+                pass
+    except (LogScanError, OSError):
+        return []
+    topics = [c.topic for c in sorted(scan.channels.values(), key=lambda c: c.id)]
+    return [t[1 : -len("/tracker")] for t in topics if t.endswith("/tracker") and t != "/tracker"]
+
+
+def read_logs(path: Path, label: str | None = None) -> list[RunLog]:
+    """One ``RunLog`` per vehicle of the log at ``path``: a fleet's vehicles labelled
+    ``<label>/<id>`` (each from its ``/<id>/...`` topics), else the one of ``read_log``."""
+    ids = fleet_ids(path)
+    if not ids:
+        return [read_log(path, label)]
+    base = label or Path(path).parent.name or Path(path).stem
+    return [read_log(path, f"{base}/{v}", vehicle=v) for v in ids]
+
+
 def _ns(seconds: np.ndarray, nanos: np.ndarray) -> np.ndarray:
     return seconds.astype(np.int64) * 1_000_000_000 + nanos.astype(np.int64)
 
@@ -150,10 +174,22 @@ class _Topic:
         return cols
 
 
-def read_log(source: Path | bytes, label: str | None = None) -> RunLog:
-    """Read a uavtrack MCAP (a path, or the bytes of one held in memory); UserError (one line)
-    if it is not MCAP, not a uavtrack log, has no readable /tracker message, or one of our
-    topics carries another schema."""
+def _own_topic(topic: str, vehicle: str | None) -> str | None:
+    """The name a channel's topic has in a vehicle's ``RunLog``: a fleet's ``/<id>/...`` topics
+    without the prefix, the shared ``/events``; the others' (None) left out."""
+    if vehicle is None:
+        return topic
+    prefix = f"/{vehicle}/"
+    if topic.startswith(prefix):
+        return topic[len(prefix) - 1 :]
+    return topic if topic == "/events" else None
+
+
+def read_log(source: Path | bytes, label: str | None = None, vehicle: str | None = None) -> RunLog:
+    """Read a uavtrack MCAP (a path, or the bytes of one held in memory; of a fleet:
+    ``vehicle``'s topics, named as a single flight's); UserError (one line) if it is not MCAP,
+    not a uavtrack log, has no readable /tracker message, or one of our topics carries another
+    schema."""
     in_memory = isinstance(source, bytes | bytearray | memoryview)
     path = Path("<memory>") if in_memory else Path(source)
     try:
@@ -167,20 +203,23 @@ def read_log(source: Path | bytes, label: str | None = None) -> RunLog:
     undecodable = 0
     checked: set[int] = set()
     for channel, log_time, payload in scan.messages():
-        cls = TOPICS.get(channel.topic)
+        name = _own_topic(channel.topic, vehicle)
+        cls = TOPICS.get(name) if name is not None else None
         if cls is None:
             continue
         if channel.id not in checked:
             _check_schema(path, scan, channel, cls)
             checked.add(channel.id)
-        topic = topics.get(channel.topic)
-        if topic is None:
-            topic = topics[channel.topic] = _Topic(cls)
         try:
             msg = cls.FromString(payload)
         except Exception:  # noqa: BLE001  (protobuf DecodeError: a damaged payload)
             undecodable += 1
             continue
+        if cls is Log and vehicle and msg.name not in (vehicle, "uavtrack"):
+            continue  # another vehicle's
+        topic = topics.get(name)
+        if topic is None:
+            topic = topics[name] = _Topic(cls)
         topic.add(log_time, msg)
         if cls is Log:
             events.append((log_time / 1e9, LEVELS.get(msg.level, "INFO"), msg.message))
@@ -197,14 +236,15 @@ def read_log(source: Path | bytes, label: str | None = None) -> RunLog:
         raise UserError(f"{path}: not a uavtrack log (no /tracker messages)")
     for name in ("/aircraft/state",):  # the replay's two sources exist, if empty
         topics.setdefault(name, _Topic(TOPICS[name]))
-    order = {c.topic: c.id for c in scan.channels.values()}
+    order = {_own_topic(c.topic, vehicle): c.id for c in scan.channels.values()}
     names = sorted(topics, key=lambda t: (order.get(t, len(order)), t))
+    own = f"{vehicle}/" if vehicle else ""  # a fleet's vehicle: its own metadata records
     return RunLog(
         label=label or ("memory" if in_memory else path.parent.name or path.stem),
         topics={t: topics[t].columns() for t in names},
         events=events,
-        scenario_yaml=scan.metadata.get("scenario", {}).get("yaml", ""),
-        reference_path=read_reference_path(scan.metadata.get("reference_path")),
+        scenario_yaml=scan.metadata.get(f"{own}scenario", {}).get("yaml", ""),
+        reference_path=read_reference_path(scan.metadata.get(f"{own}reference_path")),
         truncated=scan.cut,
         skipped=skipped,
     )

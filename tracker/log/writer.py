@@ -40,8 +40,8 @@ from tracker.log.sink import (
     KIND_PROTOBUF,
     POSE_DOUBLES,
     READY,
-    TOPIC_INDEX,
     frame,
+    topics_for,
 )
 from tracker.log.wire import TransformEncoder
 from tracker.messages import (
@@ -124,16 +124,17 @@ class McapLogger(Observer):
 
     per_tick = True  # /aircraft/state, /aircraft/pose and /tf are sampled per aircraft step
 
-    def __init__(
-        self, path: Path, sim_hz: float, state_every: int, pose_every: int, ref_altitude_m: float
-    ):
+    def __init__(self, path: Path, sim_hz: float, state_every: int, pose_every: int,
+                 ref_altitude_m: float, vehicles: tuple[str, ...] = ()):  # fmt: skip
         self.path = Path(path)
-        self._start()
+        self.topic_index = idx = {t: i for i, t in enumerate(topics_for(vehicles))}
+        self._start(vehicles)
         self._buf = bytearray()
         self._flushing = False  # True while a flush is under way (an interrupt may cut it)
-        self._i_tracker, self._i_state = TOPIC_INDEX["/tracker"], TOPIC_INDEX["/aircraft/state"]
-        self._i_pose, self._i_ref = TOPIC_INDEX["/aircraft/pose"], TOPIC_INDEX["/reference/pose"]
-        self._i_tf, self._i_nav = TOPIC_INDEX["/tf"], TOPIC_INDEX["/navigation"]
+        self._i_tracker, self._i_state = idx.get("/tracker"), idx.get("/aircraft/state")
+        self._i_pose, self._i_ref = idx.get("/aircraft/pose"), idx.get("/reference/pose")
+        self._i_tf, self._i_nav = idx["/tf"], idx.get("/navigation")
+        self._i_path = idx.get("/reference/path")
         self._nav_frame = _doubles_frame(len(NAVIGATION_FIELDS))
         self._tracker_frame = _doubles_frame(len(TRACKER_FIELDS))
         self._state_frame = _doubles_frame(len(STATE_FIELDS))
@@ -153,9 +154,13 @@ class McapLogger(Observer):
         world = TransformEncoder("world", "ned").encode(0, (0.0, 0.0, -0.0), WORLD_TO_NED_Q)
         self._put(frame(KIND_PROTOBUF, self._i_tf, 0, world))
 
-    def _start(self) -> None:
-        """Start the writer process (``tracker.log.memory`` keeps the log in memory instead)."""
-        self._proc = spawn_module("tracker.log.sink", str(self.path), stdout=subprocess.PIPE)
+    def _start(self, vehicles: tuple[str, ...]) -> None:
+        """Start the writer process (``tracker.log.memory`` keeps the log in memory instead);
+        a fleet's vehicle ids go to it (``sink.topics_for``)."""
+        fleet = (",".join(vehicles),) if vehicles else ()
+        self._proc = spawn_module(
+            "tracker.log.sink", str(self.path), *fleet, stdout=subprocess.PIPE
+        )
         self._pipe = self._proc.stdin
         widen_pipe(self._pipe, PIPE_BYTES)  # a busy machine schedules the writer late
 
@@ -227,13 +232,13 @@ class McapLogger(Observer):
     def reference_path(self, scene: bytes, meta: dict[str, str]) -> None:
         """The planned path, once (``tracker.log.path_record``)."""
         self.metadata("reference_path", meta)
-        self._put(frame(KIND_PROTOBUF, TOPIC_INDEX["/reference/path"], 0, scene))
+        self._put(frame(KIND_PROTOBUF, self._i_path, 0, scene))
 
     def event(self, t_s: float, level: str, message: str, name: str = "uavtrack") -> None:
         t_ns = round(t_s * NS_PER_S)
         log = Log(level=LEVELS[level], message=message, name=name)
         log.timestamp.FromNanoseconds(t_ns)
-        self._put(frame(KIND_PROTOBUF, TOPIC_INDEX["/events"], t_ns, log.SerializeToString()))
+        self._put(frame(KIND_PROTOBUF, self.topic_index["/events"], t_ns, log.SerializeToString()))
 
     # --- observer interface (hot path) ---------------------------------------------------
     def on_control(self, s: TrackerSample, state: AircraftState, nav: NavEstimate) -> None:

@@ -33,6 +33,7 @@ from tracker.reference.generator import Segment
 from tracker.sim.dispersions import MonteCarloSpec
 from tracker.sim.errors import ScenarioError
 from tracker.sim.estimators import estimator_entry
+from tracker.sim.fleet_sections import MAX_VEHICLES, CoordinationSpec, VehicleSpec, fill_top_level
 from tracker.sim.kinds import KIND_KEYS, aircraft_kind
 from tracker.sim.mission_spec import TrajectorySpec
 from tracker.sim.nav_sections import NavigationSpec
@@ -81,7 +82,15 @@ class Scenario(Frozen):
     metrics: MetricsSpec = MetricsSpec()
     log: LogSpec = LogSpec()
     montecarlo: MonteCarloSpec | None = None  # used by `uavtrack-sim batch` only
+    # a fleet (tracker.sim.fleet_sections): None flies the one vehicle of the top level
+    vehicles: tuple[VehicleSpec, ...] | None = Field(None, min_length=1, max_length=MAX_VEHICLES)
+    coordination: CoordinationSpec = CoordinationSpec()
     _profile: object = PrivateAttr(None)  # the aircraft kind's autopilot profile, loaded once
+
+    @model_validator(mode="before")
+    @classmethod
+    def _fleet_defaults(cls, raw):
+        return fill_top_level(raw)
 
     @field_validator("name")
     @classmethod
@@ -137,6 +146,12 @@ class Scenario(Frozen):
             raise ValueError(
                 f"metrics: converge_radius_m ({r_c:g} m) must be below lost_radius_m ({r_l:g} m)"
             )
+        if self.vehicles is not None:  # every vehicle is a whole scenario, checked here
+            from tracker.sim.fleet_scenario import check_vehicles
+
+            check_vehicles(self)
+        elif self.coordination != CoordinationSpec():
+            raise ValueError("coordination: has no effect without vehicles (a fleet)")
         return self
 
     def _sizes(self) -> None:
