@@ -43,3 +43,9 @@ def test_loading_a_scenario_brings_no_plotting_or_control_library():
         f"build(load_scenario({str(ROOT / 'scenarios' / 'low2010_auto.yaml')!r}))"
     )
     assert not mods & set(HEAVY), sorted(mods & set(HEAVY))
+
+
+def test_the_flights_process_writes_its_log_without_protobuf():
+    """The flight frames its log's numbers; protobuf and MCAP are the writer process's."""
+    mods = _imported("import tracker.flight.run")
+    assert not mods & {"google", "foxglove_schemas_protobuf", "mcap", *HEAVY}

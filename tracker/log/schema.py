@@ -7,8 +7,6 @@
 
 from __future__ import annotations
 
-from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
-
 from tracker.messages import AircraftState, NavigationSample, TrackerSample
 
 PACKAGE = "uavtrack"
@@ -30,6 +28,8 @@ MESSAGES = {
 
 
 def _build() -> dict[str, type]:
+    from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
+
     fdp = descriptor_pb2.FileDescriptorProto(
         name="uavtrack.proto", package=PACKAGE, syntax="proto3"
     )
@@ -50,7 +50,16 @@ def _build() -> dict[str, type]:
     }
 
 
-_CLASSES = _build()
-TrackerSampleMsg = _CLASSES["TrackerSample"]
-AircraftStateMsg = _CLASSES["AircraftState"]
-NavigationSampleMsg = _CLASSES["NavigationSample"]
+_CLASSES: dict[str, type] = {}
+_MSG_NAMES = {"TrackerSampleMsg", "AircraftStateMsg", "NavigationSampleMsg"}
+
+
+def __getattr__(name: str) -> type:
+    """``TrackerSampleMsg``, ``AircraftStateMsg``, ``NavigationSampleMsg``: the message classes,
+    built on first use (the flight's process needs only the field names above, not protobuf,
+    which costs its start-up tens of ms to import)."""
+    if name not in _MSG_NAMES:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    if not _CLASSES:
+        _CLASSES.update(_build())
+    return _CLASSES[name.removesuffix("Msg")]

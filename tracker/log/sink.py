@@ -17,6 +17,8 @@ index is the position in ``TOPICS``. Kinds (payload doubles are little-endian fl
   METADATA   a JSON object {"name": str, "data": {str: str}} (topic and time unused)
   POSE_TF    the same six: the PoseInFrame on the frame's topic, then the FrameTransform on
              /tf at the same time (one frame and one quaternion for the two messages)
+  EVENT      a JSON object {"level": one of LEVELS, "message": str, "name": str}: a foxglove.Log
+             stamped with the frame's time
 Usage: ``python -m tracker.log.sink OUT.mcap``: writes READY on stdout once set up, exits 0
 once the file is finalised, or EXIT_UNWRITTEN (the reason on stdout, no traceback) if the file
 system refused it.
@@ -32,17 +34,13 @@ import sys
 from collections.abc import Callable
 from typing import BinaryIO
 
-from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
-from foxglove_schemas_protobuf.Log_pb2 import Log
-from foxglove_schemas_protobuf.PoseInFrame_pb2 import PoseInFrame
-
 from tracker.angles import quat_from_euler
-from tracker.log.schema import AircraftStateMsg, NavigationSampleMsg, TrackerSampleMsg
 from tracker.log.wire import PoseEncoder, TransformEncoder, doubles_encoder
 from tracker.peak_rss import report_at_exit
 
 FRAME = struct.Struct("<BHQI")
 KIND_PROTOBUF, KIND_DOUBLES, KIND_POSE, KIND_TRANSFORM, KIND_METADATA, KIND_POSE_TF = range(6)
+KIND_EVENT = 6
 POSE_DOUBLES = 6  # x, y, z, phi, theta, psi: the payload of POSE and TRANSFORM frames
 _POSE = struct.Struct(f"<{POSE_DOUBLES}d")
 READY = b"R"
@@ -50,15 +48,34 @@ READY = b"R"
 # reason (its strerror) follows READY on stdout, and nothing goes to stderr
 EXIT_UNWRITTEN = 3
 CHUNK_BYTES = 256 * 1024  # a hard kill of this process loses at most the open chunk
-TOPICS: dict[str, type] = {
-    "/tracker": TrackerSampleMsg,
-    "/aircraft/state": AircraftStateMsg,
-    "/aircraft/pose": PoseInFrame,
-    "/reference/pose": PoseInFrame,
-    "/tf": FrameTransform,
-    "/events": Log,
-    "/navigation": NavigationSampleMsg,  # appended: the topic index of every other stays
-}
+# topic -> its message class (``topic_classes``): the frame protocol needs only the names and
+# their order, so the flight's process, which writes frames, never imports protobuf
+TOPICS: tuple[str, ...] = (
+    "/tracker",  # uavtrack.TrackerSample
+    "/aircraft/state",  # uavtrack.AircraftState
+    "/aircraft/pose",  # foxglove.PoseInFrame
+    "/reference/pose",  # foxglove.PoseInFrame
+    "/tf",  # foxglove.FrameTransform
+    "/events",  # foxglove.Log
+    "/navigation",  # uavtrack.NavigationSample; appended: the topic index of every other stays
+)
+LEVELS = ("debug", "info", "warning", "error")  # an EVENT's level, as foxglove.Log has them
+
+
+def topic_classes() -> dict[str, type]:
+    """{topic: the protobuf message class of its messages}, in TOPICS order."""
+    from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
+    from foxglove_schemas_protobuf.Log_pb2 import Log
+    from foxglove_schemas_protobuf.PoseInFrame_pb2 import PoseInFrame
+
+    from tracker.log import schema
+
+    classes = (schema.TrackerSampleMsg, schema.AircraftStateMsg, PoseInFrame, PoseInFrame)
+    return dict(
+        zip(TOPICS, (*classes, FrameTransform, Log, schema.NavigationSampleMsg), strict=True)
+    )
+
+
 TOPIC_INDEX = {topic: i for i, topic in enumerate(TOPICS)}
 _TF = TOPIC_INDEX["/tf"]
 
@@ -72,7 +89,7 @@ class _Encoders:
 
     def __init__(self) -> None:
         self._doubles = {}
-        for topic, cls in TOPICS.items():
+        for topic, cls in topic_classes().items():
             fields = cls.DESCRIPTOR.fields
             if all(f.type == f.TYPE_DOUBLE for f in fields):
                 n = len(fields)
@@ -82,6 +99,10 @@ class _Encoders:
                 )
         self._pose = PoseEncoder("ned").encode
         self._tf = TransformEncoder("ned", "aircraft").encode
+        from foxglove_schemas_protobuf.Log_pb2 import Log
+
+        self._log = Log
+        self._levels = {name: getattr(Log, name.upper()) for name in LEVELS}
 
     def encode(self, kind: int, index: int, t_ns: int, payload: bytes) -> bytes:
         if kind == KIND_DOUBLES:
@@ -89,6 +110,12 @@ class _Encoders:
             return enc(unpack(payload))
         if kind == KIND_PROTOBUF:
             return payload
+        if kind == KIND_EVENT:
+            event = json.loads(payload)
+            level, message, name = self._levels[event["level"]], event["message"], event["name"]
+            log = self._log(level=level, message=message, name=name)
+            log.timestamp.FromNanoseconds(t_ns)
+            return log.SerializeToString()
         x, y, z, phi, theta, psi = _POSE.unpack(payload)
         q = quat_from_euler(phi, theta, psi)
         if kind == KIND_POSE:
@@ -168,7 +195,7 @@ def sink(stream: BinaryIO, out_path: str, ready: Callable[[], None] | None = Non
         w.start(library="uavtrack-sim")
         schemas: dict[str, int] = {}
         channels = []
-        for topic, cls in TOPICS.items():
+        for topic, cls in topic_classes().items():
             name = cls.DESCRIPTOR.full_name
             if name not in schemas:
                 schemas[name] = register_schema(w, cls)

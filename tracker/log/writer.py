@@ -26,17 +26,17 @@ import threading
 from contextlib import contextmanager
 from pathlib import Path
 
-from foxglove_schemas_protobuf.Log_pb2 import Log
-
 from tracker.log.schema import NAVIGATION_FIELDS, STATE_FIELDS, TRACKER_FIELDS
 from tracker.log.sink import (
     EXIT_UNWRITTEN,
     FRAME,
     KIND_DOUBLES,
+    KIND_EVENT,
     KIND_METADATA,
     KIND_POSE,
     KIND_POSE_TF,
     KIND_PROTOBUF,
+    LEVELS,
     POSE_DOUBLES,
     READY,
     TOPIC_INDEX,
@@ -58,7 +58,6 @@ from tracker.units import NS_PER_S
 FLUSH_BYTES = 16 * 1024  # frames go to the writer process in pieces this size (~2.5 sim s)
 SQRT_HALF = math.sqrt(0.5)
 WORLD_TO_NED_Q = (SQRT_HALF, SQRT_HALF, 0.0, 0.0)  # ENU -> NED: 180 deg about (1, 1, 0)/sqrt 2
-LEVELS = {"debug": Log.DEBUG, "info": Log.INFO, "warning": Log.WARNING, "error": Log.ERROR}
 
 
 @contextmanager
@@ -218,10 +217,11 @@ class McapLogger(Observer):
         self._buf += frame(KIND_METADATA, 0, 0, payload)
 
     def event(self, t_s: float, level: str, message: str, name: str = "uavtrack") -> None:
+        if level not in LEVELS:
+            raise ValueError(f"an event's level is one of {LEVELS}, not {level!r}")
         t_ns = round(t_s * NS_PER_S)
-        log = Log(level=LEVELS[level], message=message, name=name)
-        log.timestamp.FromNanoseconds(t_ns)
-        self._put(frame(KIND_PROTOBUF, TOPIC_INDEX["/events"], t_ns, log.SerializeToString()))
+        event = json.dumps({"level": level, "message": message, "name": name}).encode()
+        self._put(frame(KIND_EVENT, TOPIC_INDEX["/events"], t_ns, event))  # a foxglove.Log
 
     # --- observer interface (hot path) ---------------------------------------------------
     def on_control(self, s: TrackerSample, state: AircraftState, nav: NavEstimate) -> None:
