@@ -30,26 +30,26 @@ LIMIT_RTOL = 1e-9  # a command "at its limit" is within this of it (the PID clam
 
 class Recorder(Observer):
     """Keeps every control sample, and airspeed and altitude at the control instants, as
-    float64 columns in one preallocated array (grown by doubling if a run is longer than
-    expected): 25 floats a sample, 5 MB for a 5000 s run at 5 Hz.
+    float64 columns: 25 doubles a sample appended to one ``array.array`` (a numpy row
+    assignment costs ~5x more per sample), 5 MB for a 5000 s run at 5 Hz.
     """
 
     def __init__(self, expected_samples: int = 1024):
-        self._data = np.empty((max(1, expected_samples), len(COLUMNS)))
+        self._data = array("d")
+        self._extend = self._data.extend
         self.n = 0
         self.last: TrackerSample | None = None
 
     def on_control(self, sample: TrackerSample, state: AircraftState, nav=None) -> None:
-        if self.n == self._data.shape[0]:
-            self._data = np.concatenate([self._data, np.empty_like(self._data)])
-        self._data[self.n] = (*sample, state.airspeed_mps, state.altitude_m)
+        self._extend(sample)
+        self._extend((state.airspeed_mps, state.altitude_m))
         self.n += 1
         self.last = sample
 
     def arrays(self) -> dict[str, np.ndarray]:
         """Column arrays keyed by the ``/tracker`` field names, plus airspeed and altitude."""
-        d = self._data[: self.n]
-        return {name: d[:, i] for i, name in enumerate(COLUMNS)}  # views: no copy
+        d = np.array(self._data, dtype=float).reshape(self.n, len(COLUMNS))
+        return {name: d[:, i] for i, name in enumerate(COLUMNS)}  # views of one copy
 
 
 class BankRecorder(Observer):
