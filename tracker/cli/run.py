@@ -17,7 +17,8 @@ if TYPE_CHECKING:  # the parser imports this module: the flight's modules only t
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from tracker.flight.run import run_scenario
+    # the scenario is read before the flight's modules are imported: a bad one is refused
+    # without importing JSBSim, the log writer or the figure's helper
     from tracker.sim.scenario import ScenarioError, load_scenario, parse_overrides
 
     if args.out is not None and not args.out.strip():
@@ -28,6 +29,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
             overrides.append(("seed", args.seed))
         scn = load_scenario(args.scenario, overrides)
         out = Path(args.out) if args.out else Path("runs") / Path(args.scenario).stem
+        from tracker.flight.run import run_scenario
+
         res = run_scenario(scn, out, progress=not args.quiet, force=args.force)
     except ScenarioError as exc:
         raise UserError(str(exc)) from None
