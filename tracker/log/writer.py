@@ -91,14 +91,9 @@ class OutputFolderLost(LogWriterError):
 
 
 def _doubles_frame(n: int):
-    """``pack(kind, topic_index, t_ns, *n doubles)``: a whole frame of n doubles, in one call."""
-    packer = struct.Struct(FRAME.format + f"{n}d")
-    size = 8 * n
-
-    def pack(kind: int, topic_index: int, t_ns: int, *values: float) -> bytes:
-        return packer.pack(kind, topic_index, t_ns, size, *values)
-
-    return pack
+    """(``pack(kind, topic_index, t_ns, size, *n doubles)``, size): a whole frame of n doubles
+    in one call of the bound ``struct`` method (hot path: no Python frame around it)."""
+    return struct.Struct(FRAME.format + f"{n}d").pack, 8 * n
 
 
 PIPE_BYTES = 1 << 20  # the pipe to the writer: ~140 simulated s of log at the default rates
@@ -132,10 +127,10 @@ class McapLogger(Observer):
         self._i_tracker, self._i_state = TOPIC_INDEX["/tracker"], TOPIC_INDEX["/aircraft/state"]
         self._i_pose, self._i_ref = TOPIC_INDEX["/aircraft/pose"], TOPIC_INDEX["/reference/pose"]
         self._i_tf, self._i_nav = TOPIC_INDEX["/tf"], TOPIC_INDEX["/navigation"]
-        self._nav_frame = _doubles_frame(len(NAVIGATION_FIELDS))
-        self._tracker_frame = _doubles_frame(len(TRACKER_FIELDS))
-        self._state_frame = _doubles_frame(len(STATE_FIELDS))
-        self._pose_frame = _doubles_frame(POSE_DOUBLES)
+        self._nav_frame, self._nav_size = _doubles_frame(len(NAVIGATION_FIELDS))
+        self._tracker_frame, self._tracker_size = _doubles_frame(len(TRACKER_FIELDS))
+        self._state_frame, self._state_size = _doubles_frame(len(STATE_FIELDS))
+        self._pose_frame, self._pose_size = _doubles_frame(POSE_DOUBLES)
         self._ns_per_tick = NS_PER_S / sim_hz
         self._sim_hz = sim_hz
         self._state_every = state_every
@@ -226,13 +221,14 @@ class McapLogger(Observer):
     # --- observer interface (hot path) ---------------------------------------------------
     def on_control(self, s: TrackerSample, state: AircraftState, nav: NavEstimate) -> None:
         t_ns = round(s.t_s * NS_PER_S)
-        self._put(self._tracker_frame(KIND_DOUBLES, self._i_tracker, t_ns, *s))
+        self._put(self._tracker_frame(KIND_DOUBLES, self._i_tracker, t_ns, self._tracker_size, *s))
         w_n, w_e = true_wind_ne(state)
         self._put(
             self._nav_frame(
                 KIND_DOUBLES,
                 self._i_nav,
                 t_ns,
+                self._nav_size,
                 s.t_s,
                 *nav[:NAV_ESTIMATE_HEAD],
                 state.x_m,
@@ -247,7 +243,7 @@ class McapLogger(Observer):
             )
         )
         ref = (s.x_r_m, s.y_r_m, self._ref_z_m, 0.0, 0.0, s.psi_r_rad)
-        self._put(self._pose_frame(KIND_POSE, self._i_ref, t_ns, *ref))
+        self._put(self._pose_frame(KIND_POSE, self._i_ref, t_ns, self._pose_size, *ref))
 
     def on_tick(self, k: int, st: AircraftState, cmd: AutopilotCommand, surfaces) -> None:
         state_due, pose_due = k % self._state_every == 0, k % self._pose_every == 0
@@ -260,6 +256,7 @@ class McapLogger(Observer):
                     KIND_DOUBLES,
                     self._i_state,
                     t_ns,
+                    self._state_size,
                     k / self._sim_hz,  # t_s on the tick clock
                     *st[1:],
                     cmd.airspeed_mps,
@@ -272,7 +269,11 @@ class McapLogger(Observer):
         if pose_due:  # /aircraft/pose and /tf from one frame (the writer makes both)
             pose = (st.x_m, st.y_m, -st.altitude_m, _finite(st.phi_rad), _finite(st.theta_rad))
             self.messages += 1  # and one more in _put
-            self._put(self._pose_frame(KIND_POSE_TF, self._i_pose, t_ns, *pose, st.psi_rad))
+            self._put(
+                self._pose_frame(
+                    KIND_POSE_TF, self._i_pose, t_ns, self._pose_size, *pose, st.psi_rad
+                )
+            )
 
     def close(self) -> None:
         """Hand over what is buffered and wait until the writer has finalised the file (summary,

@@ -24,6 +24,8 @@ from tracker.messages import (
 from tracker.rates import Rates
 from tracker.reference.generator import ReferenceGenerator
 
+_new = tuple.__new__  # builds a NamedTuple without its Python-level __new__ (hot path)
+
 
 class Diverged(RuntimeError):
     """The flight left its safe envelope (NaN, ground contact, stall held, attitude)."""
@@ -86,40 +88,44 @@ def tracker_sample(
 ) -> TrackerSample:
     """Assemble the ``/tracker`` record: the law's view and the truth at the same instant.
     ``k_x``, ``k_y`` are the law's parameters of those names (NaN for a law without them)."""
-    true_err = tracking_error(ref, PoseMeasurement(state.x_m, state.y_m, state.psi_rad))
+    true_err = tracking_error(ref, _new(PoseMeasurement, (state.x_m, state.y_m, state.psi_rad)))
     e = law_out.error
-    return TrackerSample(  # positional, in the field order of TrackerSample
-        ref.t_s,
-        ref.x_m,
-        ref.y_m,
-        ref.psi_rad,
-        ref.v_mps,
-        ref.omega_radps,
-        meas.x_m,
-        meas.y_m,
-        meas.psi_rad,
-        state.x_m,
-        state.y_m,
-        state.psi_rad,
-        e.x_e_m,
-        e.y_e_m,
-        e.psi_e_rad,
-        true_err.x_e_m,
-        true_err.y_e_m,
-        true_err.psi_e_rad,
-        law_out.v_cmd_mps,
-        law_out.v_cmd_unsat_mps,
-        law_out.psi_cmd_rad,
-        k_x,
-        k_y,
+    return _new(  # in the field order of TrackerSample, without its Python-level __new__
+        TrackerSample,
+        (
+            ref.t_s,
+            ref.x_m,
+            ref.y_m,
+            ref.psi_rad,
+            ref.v_mps,
+            ref.omega_radps,
+            meas.x_m,
+            meas.y_m,
+            meas.psi_rad,
+            state.x_m,
+            state.y_m,
+            state.psi_rad,
+            e.x_e_m,
+            e.y_e_m,
+            e.psi_e_rad,
+            true_err.x_e_m,
+            true_err.y_e_m,
+            true_err.psi_e_rad,
+            law_out.v_cmd_mps,
+            law_out.v_cmd_unsat_mps,
+            law_out.psi_cmd_rad,
+            k_x,
+            k_y,
+        ),
     )
 
 
 def autopilot_command(out: LawOutput, altitude_cmd_m: float) -> AutopilotCommand:
     """What the law's output asks of the autopilot (its bank command, when it gives one,
     takes the heading loop's place)."""
-    return AutopilotCommand(
-        out.v_cmd_mps, out.psi_cmd_rad, altitude_cmd_m, out.turn_rate_ff_radps, out.bank_cmd_rad
+    return _new(
+        AutopilotCommand,
+        (out.v_cmd_mps, out.psi_cmd_rad, altitude_cmd_m, out.turn_rate_ff_radps, out.bank_cmd_rad),
     )
 
 
