@@ -178,7 +178,7 @@ def bench(seconds: float = 500.0, repeats: int = 7, long_run: bool = False) -> d
         "peak_rss_mb_this_process": _mb(peak_rss.peak_rss_kb()),
         "start_to_first_step_s": _first_step_s(),
     }
-    res.update(end_to_end.end_to_end(max(a)))  # the 100 s and 500 s runs, end to end
+    res.update(end_to_end.end_to_end(max(a)))  # the 500 s and 1500 s runs, end to end
     if long_run:
         wall, peaks = _end_to_end_s(5000.0)
         res["end_to_end_5000s_wall_s"] = wall
@@ -239,7 +239,7 @@ def print_report(res: dict) -> None:
         ("machine: 5M-step Python loop", f"{res['python_loop_5M_s']:.2f} s"),
         *end_to_end.rows(res),
     ]
-    for seconds_run in (500, 5000):
+    for seconds_run in (500, 1500, 5000):
         if f"end_to_end_{seconds_run}s_wall_s" in res:
             peaks = res[f"end_to_end_{seconds_run}s_peak_rss_mb"]
             each = ", ".join(f"{role} {mb:.0f} MB" for role, mb in peaks.items()) or "not measured"

@@ -25,7 +25,10 @@ from tracker import peak_rss
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIO = ROOT / "scenarios" / "low2010_auto.yaml"
-DURATIONS_S = (100.0, 500.0)  # the two flight lengths of the slope
+# the two flight lengths of the slope: both long enough that the helpers' start-up (the figure's
+# process imports matplotlib while the flight runs) is over before the flight is (a shorter
+# first run would carry more of it into its fixed cost and bias the slope low)
+DURATIONS_S = (500.0, 1500.0)
 _ROLES = ("flight", "mcap_sink", "fig5")  # the processes of a run, as they report themselves
 
 # The child: ``uavtrack-sim run`` as the CLI runs it, with the moment its flight ended noted
@@ -85,22 +88,23 @@ def end_to_end(bare_steps_per_s: float, sim_hz: float = 120.0, repeats: int = 2)
     (d1, r1), (d2, r2) = sorted(runs.items())
     marginal = (r2["wall_s"] - r1["wall_s"]) / (d2 - d1)  # wall s per simulated s
     bare = sim_hz / bare_steps_per_s
-    return {
+    res = {
         "end_to_end_marginal_s_per_1000_sim_s": 1000.0 * marginal,
         "bare_jsbsim_s_per_1000_sim_s": 1000.0 * bare,
         "ratio_end_to_end_over_a": bare / marginal if marginal > 0 else math.nan,
         "end_to_end_fixed_s": r1["wall_s"] - marginal * d1,
-        f"end_to_end_{d2:g}s_post_flight_s": r2["post_flight_s"],
-        f"end_to_end_{d2:g}s_post_flight_share": r2["post_flight_s"] / r2["wall_s"],
-        f"end_to_end_{d2:g}s_wall_s": r2["wall_s"],
-        f"end_to_end_{d2:g}s_peak_rss_mb": r2["peaks_mb"],
-        f"end_to_end_{d1:g}s_wall_s": r1["wall_s"],
     }
+    for d, r in runs.items():
+        res[f"end_to_end_{d:g}s_wall_s"] = r["wall_s"]
+        res[f"end_to_end_{d:g}s_peak_rss_mb"] = r["peaks_mb"]
+        res[f"end_to_end_{d:g}s_post_flight_s"] = r["post_flight_s"]
+        res[f"end_to_end_{d:g}s_post_flight_share"] = r["post_flight_s"] / r["wall_s"]
+    return res
 
 
 def rows(res: dict) -> list[tuple[str, str]]:
     """The report's lines."""
-    d2 = f"{max(DURATIONS_S):g}"
+    d1 = f"{min(DURATIONS_S):g}"
     per_1000 = res["end_to_end_marginal_s_per_1000_sim_s"]
     return [
         (
@@ -110,8 +114,8 @@ def rows(res: dict) -> list[tuple[str, str]]:
         ),
         ("end to end, fixed cost per run", f"{res['end_to_end_fixed_s']:.2f} s"),
         (
-            f"{d2} s run: after the last step",
-            f"{res[f'end_to_end_{d2}s_post_flight_s']:.2f} s "
-            f"({res[f'end_to_end_{d2}s_post_flight_share']:.0%} of its wall time)",
+            f"{d1} s run: after the last step",
+            f"{res[f'end_to_end_{d1}s_post_flight_s']:.2f} s "
+            f"({res[f'end_to_end_{d1}s_post_flight_share']:.0%} of its wall time)",
         ),
     ]
