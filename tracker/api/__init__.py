@@ -10,11 +10,35 @@ Errors are exceptions (``tracker.errors``), never SystemExit: the CLI (``tracker
 client of these functions that owns only parsing, printing and exit statuses.
 """
 
-from tracker.api.batches import Batch, Comparison, batch, compare
-from tracker.api.flight import Flight, MissingDependency, Summary, fly, read_log
-from tracker.api.scenarios import load_scenario
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING
+
 from tracker.errors import ExitStatus, FlightError, TrackerError, UserError
-from tracker.sim.scenario import Scenario, ScenarioError
+
+if TYPE_CHECKING:
+    from tracker.api.batches import Batch, Comparison, batch, compare
+    from tracker.api.flight import Flight, MissingDependency, Summary, fly, read_log
+    from tracker.api.scenarios import load_scenario
+    from tracker.sim.scenario import Scenario, ScenarioError
+
+# each name's module, imported on first use: loading a scenario (``tracker.api.scenarios``)
+# does not import the flight's modules (JSBSim, the log writer), so a bad one is refused fast
+_WHERE = {
+    "Batch": "tracker.api.batches",
+    "Comparison": "tracker.api.batches",
+    "batch": "tracker.api.batches",
+    "compare": "tracker.api.batches",
+    "Flight": "tracker.api.flight",
+    "MissingDependency": "tracker.api.flight",
+    "Summary": "tracker.api.flight",
+    "fly": "tracker.api.flight",
+    "read_log": "tracker.api.flight",
+    "load_scenario": "tracker.api.scenarios",
+    "Scenario": "tracker.sim.scenario",
+    "ScenarioError": "tracker.sim.scenario",
+}
 
 __all__ = [
     "Batch",
@@ -34,3 +58,11 @@ __all__ = [
     "load_scenario",
     "read_log",
 ]
+
+
+def __getattr__(name: str):
+    if name in _WHERE:
+        value = getattr(importlib.import_module(_WHERE[name]), name)
+        globals()[name] = value  # once: the next access is a plain attribute
+        return value
+    raise AttributeError(f"module 'tracker.api' has no attribute {name!r}")

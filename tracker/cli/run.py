@@ -17,17 +17,21 @@ if TYPE_CHECKING:  # the parser imports this module: the flight's modules only t
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    import tracker.api as api
+    # the scenario is read before the flight's modules are imported: a bad one is refused
+    # without importing JSBSim, the log writer or the figure's helper
+    from tracker.api.scenarios import load_scenario
 
     if args.out is not None and not args.out.strip():
         raise UserError("--out: an empty path (give a folder, or leave --out out for the default)")
     overrides = parse_overrides(args.set) + ([("seed", args.seed)] if args.seed is not None else [])
-    scn = api.load_scenario(args.scenario, overrides)
+    scn = load_scenario(args.scenario, overrides)
     out = Path(args.out) if args.out else Path("runs") / Path(args.scenario).stem
     if scn.vehicles is not None:  # a fleet: one row per vehicle
         return _run_fleet(args, scn, out)
+    from tracker.api.flight import fly
+
     try:
-        flight = api.fly(
+        flight = fly(
             scn,
             out=out,
             progress=not args.quiet,

@@ -36,8 +36,9 @@ class VehicleLog(McapLogger):
         self._i_tracker, self._i_state = i["/tracker"], i["/aircraft/state"]
         self._i_pose, self._i_ref, self._i_tf = i["/aircraft/pose"], i["/reference/pose"], i["/tf"]
         self._i_nav, self._i_path = i["/navigation"], i["/reference/path"]
-        for name in ("_nav_frame", "_tracker_frame", "_state_frame", "_pose_frame"):
-            setattr(self, name, getattr(parent, name))
+        for part in ("_nav", "_tracker", "_state", "_pose"):  # the parent's frame packers
+            for name in (f"{part}_frame", f"{part}_size"):
+                setattr(self, name, getattr(parent, name))
         self._ns_per_tick, self._sim_hz = parent._ns_per_tick, parent._sim_hz
         self._state_every, self._pose_every = state_every, pose_every
         self._ref_z_m = -ref_altitude_m
@@ -63,7 +64,7 @@ class FleetLogger:
         self.ids = list(ids)
         self.writer = McapLogger(path, sim_hz, 1, 1, 0.0, vehicles=tuple(ids))
         self._i_coord = self.writer.topic_index["/coordination"]
-        self._coord_frame = _doubles_frame(len(COORDINATION_FIELDS))
+        self._coord_frame, self._coord_size = _doubles_frame(len(COORDINATION_FIELDS))
 
     def vehicle(self, vid: str, state_every: int, pose_every: int, altitude_m: float):
         return VehicleLog(self, vid, state_every, pose_every, altitude_m)
@@ -79,6 +80,7 @@ class FleetLogger:
                         KIND_DOUBLES,
                         i_c,
                         t_ns,
+                        self._coord_size,
                         c.t_s,
                         float(i),
                         float(c.gamma_s[i]),

@@ -28,7 +28,7 @@ from google.protobuf.descriptor import Descriptor, FieldDescriptor
 from tracker.errors import UserError
 from tracker.log.path_record import read_reference_path
 from tracker.log.scan import LogScan, LogScanError
-from tracker.log.sink import TOPICS
+from tracker.log.sink import topic_classes
 
 MCAP_MAGIC = b"\x89MCAP0\r\n"
 LEVELS = {1: "DEBUG", 2: "INFO", 3: "WARN", 4: "ERROR", 5: "CRITICAL"}
@@ -198,13 +198,14 @@ def read_log(source: Path | bytes, label: str | None = None, vehicle: str | None
         raise UserError(str(exc)) from None
     except OSError as exc:
         raise UserError(f"{path}: cannot read ({exc.strerror})") from None
+    classes = topic_classes()
     topics: dict[str, _Topic] = {}
     events: list[tuple[float, str, str]] = []
     undecodable = 0
     checked: set[int] = set()
     for channel, log_time, payload in scan.messages():
         name = _own_topic(channel.topic, vehicle)
-        cls = TOPICS.get(name) if name is not None else None
+        cls = classes.get(name) if name is not None else None
         if cls is None:
             continue
         if channel.id not in checked:
@@ -235,7 +236,7 @@ def read_log(source: Path | bytes, label: str | None = None, vehicle: str | None
             )
         raise UserError(f"{path}: not a uavtrack log (no /tracker messages)")
     for name in ("/aircraft/state",):  # the replay's two sources exist, if empty
-        topics.setdefault(name, _Topic(TOPICS[name]))
+        topics.setdefault(name, _Topic(classes[name]))
     order = {_own_topic(c.topic, vehicle): c.id for c in scan.channels.values()}
     names = sorted(topics, key=lambda t: (order.get(t, len(order)), t))
     own = f"{vehicle}/" if vehicle else ""  # a fleet's vehicle: its own metadata records

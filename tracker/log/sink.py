@@ -18,6 +18,8 @@ index is the position in ``TOPICS``. Kinds (payload doubles are little-endian fl
   POSE_TF    the same six: the PoseInFrame on the frame's topic (an ``.../aircraft/pose``),
              then the FrameTransform on that vehicle's tf topic at the same time (one frame and
              one quaternion for the two messages)
+  EVENT      a JSON object {"level": one of LEVELS, "message": str, "name": str}: a foxglove.Log
+             stamped with the frame's time
 Usage: ``python -m tracker.log.sink OUT.mcap [ID,...]`` (a fleet's vehicle ids): writes READY
 on stdout once set up, exits 0 once the file is finalised, or EXIT_UNWRITTEN (the reason on
 stdout, no traceback) if the file system refused it. The topic index of a frame is the position
@@ -35,23 +37,13 @@ import sys
 from collections.abc import Callable
 from typing import BinaryIO
 
-from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
-from foxglove_schemas_protobuf.Log_pb2 import Log
-from foxglove_schemas_protobuf.PoseInFrame_pb2 import PoseInFrame
-from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
-
 from tracker.angles import quat_from_euler
-from tracker.log.schema import (
-    AircraftStateMsg,
-    CoordinationSampleMsg,
-    NavigationSampleMsg,
-    TrackerSampleMsg,
-)
 from tracker.log.wire import PoseEncoder, TransformEncoder, doubles_encoder
 from tracker.peak_rss import report_at_exit
 
 FRAME = struct.Struct("<BHQI")
 KIND_PROTOBUF, KIND_DOUBLES, KIND_POSE, KIND_TRANSFORM, KIND_METADATA, KIND_POSE_TF = range(6)
+KIND_EVENT = 6
 POSE_DOUBLES = 6  # x, y, z, phi, theta, psi: the payload of POSE and TRANSFORM frames
 _POSE = struct.Struct(f"<{POSE_DOUBLES}d")
 READY = b"R"
@@ -59,32 +51,65 @@ READY = b"R"
 # reason (its strerror) follows READY on stdout, and nothing goes to stderr
 EXIT_UNWRITTEN = 3
 CHUNK_BYTES = 256 * 1024  # a hard kill of this process loses at most the open chunk
-TOPICS: dict[str, type] = {
-    "/tracker": TrackerSampleMsg,
-    "/aircraft/state": AircraftStateMsg,
-    "/aircraft/pose": PoseInFrame,
-    "/reference/pose": PoseInFrame,
-    "/tf": FrameTransform,
-    "/events": Log,
-    "/navigation": NavigationSampleMsg,  # appended: the topic index of every other stays
-    "/reference/path": SceneUpdate,  # once at t = 0: the planned path (tracker.log.path_record)
-}
+# the topics' names in index order (``topic_classes`` gives their message classes): the frame
+# protocol needs only the names and their order, so the flight's process, which writes frames,
+# never imports protobuf
+TOPICS: tuple[str, ...] = (
+    "/tracker",  # uavtrack.TrackerSample
+    "/aircraft/state",  # uavtrack.AircraftState
+    "/aircraft/pose",  # foxglove.PoseInFrame
+    "/reference/pose",  # foxglove.PoseInFrame
+    "/tf",  # foxglove.FrameTransform
+    "/events",  # foxglove.Log
+    "/navigation",  # uavtrack.NavigationSample; appended: the topic index of every other stays
+    "/reference/path",  # foxglove.SceneUpdate, once at t = 0: the planned path (path_record)
+)
+LEVELS = ("debug", "info", "warning", "error")  # an EVENT's level, as foxglove.Log has them
+
+
+def _classes() -> dict[str, type]:
+    """{a topic's own name (a fleet vehicle's without its ``/<id>`` prefix): its class}."""
+    from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
+    from foxglove_schemas_protobuf.Log_pb2 import Log
+    from foxglove_schemas_protobuf.PoseInFrame_pb2 import PoseInFrame
+    from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
+
+    from tracker.log import schema
+
+    return {
+        "/tracker": schema.TrackerSampleMsg,
+        "/aircraft/state": schema.AircraftStateMsg,
+        "/aircraft/pose": PoseInFrame,
+        "/reference/pose": PoseInFrame,
+        "/tf": FrameTransform,
+        "/events": Log,
+        "/navigation": schema.NavigationSampleMsg,
+        "/reference/path": SceneUpdate,
+        "/coordination": schema.CoordinationSampleMsg,
+    }
+
+
+def topic_classes(topics: tuple[str, ...] = TOPICS) -> dict[str, type]:
+    """{topic: the protobuf message class of its messages}, in the order of ``topics`` (a
+    fleet's ``/uav1/tracker`` is a ``/tracker``)."""
+    classes = _classes()
+    return {t: classes.get(t) or classes["/" + t.split("/", 2)[2]] for t in topics}
+
+
 TOPIC_INDEX = {topic: i for i, topic in enumerate(TOPICS)}
 VEHICLE_TOPICS = ("/tracker", "/aircraft/state", "/aircraft/pose", "/reference/pose", "/tf")
 VEHICLE_TOPICS += ("/navigation", "/reference/path")
 
 
-def topics_for(vehicles: tuple[str, ...] = ()) -> dict[str, type]:
-    """The log's topics: today's for one vehicle; for a fleet, each vehicle's under its id
-    (``/uav1/tracker``, ...; its ``/uav1/tf`` moves frame ``uav1``), the shared ``/tf``
-    (world -> ned) and ``/events``, and ``/coordination``."""
+def topics_for(vehicles: tuple[str, ...] = ()) -> tuple[str, ...]:
+    """The log's topics: today's for one vehicle; for a fleet, the shared ``/tf`` (world ->
+    ned), ``/events`` and ``/coordination``, then each vehicle's under its id (``/uav1/tracker``,
+    ...; its ``/uav1/tf`` moves frame ``uav1``)."""
     if not vehicles:
         return TOPICS
-    out: dict[str, type] = {"/tf": FrameTransform, "/events": Log}
-    out["/coordination"] = CoordinationSampleMsg
-    for v in vehicles:
-        out.update({f"/{v}{t}": TOPICS[t] for t in VEHICLE_TOPICS})
-    return out
+    return ("/tf", "/events", "/coordination") + tuple(
+        f"/{v}{t}" for v in vehicles for t in VEHICLE_TOPICS
+    )
 
 
 def child_frame(topic: str) -> str:
@@ -92,7 +117,7 @@ def child_frame(topic: str) -> str:
     return "aircraft" if topic == "/tf" else topic.split("/")[1]
 
 
-def tf_of_pose(topics: dict[str, type]) -> dict[int, int]:
+def tf_of_pose(topics: tuple[str, ...]) -> dict[int, int]:
     """The tf topic index of each ``.../aircraft/pose`` topic index (a POSE_TF frame's two
     channels): ``/aircraft/pose`` -> ``/tf``, ``/uav1/aircraft/pose`` -> ``/uav1/tf``."""
     index = {t: i for i, t in enumerate(topics)}
@@ -109,10 +134,13 @@ def frame(kind: int, topic_index: int, t_ns: int, payload: bytes) -> bytes:
 class _Encoders:
     """Payload -> protobuf bytes, per frame kind (and topic, for DOUBLES)."""
 
-    def __init__(self, topics: dict[str, type] = TOPICS) -> None:
+    def __init__(self, topics: tuple[str, ...] = TOPICS) -> None:
+        from foxglove_schemas_protobuf.FrameTransform_pb2 import FrameTransform
+        from foxglove_schemas_protobuf.Log_pb2 import Log
+
         self._doubles = {}
         self._tf = {}
-        for index, (topic, cls) in enumerate(topics.items()):
+        for index, (topic, cls) in enumerate(topic_classes(topics).items()):
             fields = cls.DESCRIPTOR.fields
             if all(f.type == f.TYPE_DOUBLE for f in fields):
                 n = len(fields)
@@ -120,6 +148,8 @@ class _Encoders:
             if cls is FrameTransform:
                 self._tf[index] = TransformEncoder("ned", child_frame(topic)).encode
         self._pose = PoseEncoder("ned").encode
+        self._log = Log
+        self._levels = {name: getattr(Log, name.upper()) for name in LEVELS}
 
     def encode(self, kind: int, index: int, t_ns: int, payload: bytes) -> bytes:
         if kind == KIND_DOUBLES:
@@ -127,6 +157,12 @@ class _Encoders:
             return enc(unpack(payload))
         if kind == KIND_PROTOBUF:
             return payload
+        if kind == KIND_EVENT:
+            event = json.loads(payload)
+            level, message, name = self._levels[event["level"]], event["message"], event["name"]
+            log = self._log(level=level, message=message, name=name)
+            log.timestamp.FromNanoseconds(t_ns)
+            return log.SerializeToString()
         x, y, z, phi, theta, psi = _POSE.unpack(payload)
         q = quat_from_euler(phi, theta, psi)
         if kind == KIND_POSE:
@@ -220,7 +256,7 @@ def sink(
         w.start(library="uavtrack-sim")
         schemas: dict[str, int] = {}
         channels = []
-        for topic, cls in topics.items():
+        for topic, cls in topic_classes(topics).items():
             name = cls.DESCRIPTOR.full_name
             if name not in schemas:
                 schemas[name] = register_schema(w, cls)
