@@ -3,7 +3,11 @@
 JSBSim prints nothing (``JSBSIM_DEBUG=0``, set in ``aircraft/__init__.py`` before jsbsim is
 imported) and its log records go to the ``uavtrack.jsbsim`` Python logger. It writes no file
 and opens no socket: an aircraft's own ``<output>`` and ``<input>`` directives are removed
-before it is loaded (``_without_io_directives``). An unknown name gets "did you mean ...?"."""
+before it is loaded (``_without_io_directives``), and every thruster gets the external force
+a loss of thrust sets (``aircraft/jsbsim_thrust.py``). An unknown name gets "did you mean
+...?". Over 300 lines: the safe loading is one concern (the directives, the notices, the
+console kept clean).
+"""
 
 from __future__ import annotations
 
@@ -19,6 +23,7 @@ from pathlib import Path
 import jsbsim
 
 from aircraft import ENGINE_DIR, MODELS_DIR, SYSTEMS_DIR, our_airframes
+from aircraft.jsbsim_thrust import add_thrust_loss_forces
 from tracker.errors import did_you_mean
 
 log = logging.getLogger("uavtrack.jsbsim")
@@ -208,7 +213,8 @@ def _without_io_directives(model: str, aircraft_dir: Path) -> Iterator[Path]:
         raise JSBSimError(f"cannot read aircraft file {xml}: {exc}") from None
     top = tree.getroot()
     found = [el for el in top if el.tag in IO_DIRECTIVES]
-    if not found:
+    forces = add_thrust_loss_forces(top)
+    if not found and not forces:
         yield aircraft_dir
         return
     for el in found:

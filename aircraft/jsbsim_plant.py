@@ -79,6 +79,9 @@ class JSBSimPlant:
         self._specific_force: list | None = None  # bound getters, on first use
         self.wind_ned_mps: tuple[float, float, float] = (0.0, 0.0, 0.0)
         self._schedule: Schedule | None = None  # a gust to start, a shear to follow
+        # the timed faults between the commands and the FCS (aircraft/jsbsim_faults.py)
+        self.faults = None
+        self.thrust_loss = None  # the thrust-cancelling forces (aircraft/jsbsim_thrust.py)
         self.seed = seed
         self.set("sim_seed", seed)
         self.set("atmo_seed", seed)
@@ -301,7 +304,12 @@ class JSBSimPlant:
 
     # --- stepping ----------------------------------------------------------------------------
     def command(self, throttle: float, elevator: float, aileron: float, rudder: float) -> None:
-        """Normalised commands: throttle [0, 1], surfaces [-1, 1] of their limits."""
+        """Normalised commands: throttle [0, 1], surfaces [-1, 1] of their limits. A fault
+        acting on a control (``faults``) changes what reaches the FCS, not the command."""
+        if self.faults is not None:
+            throttle, elevator, aileron, rudder = self.faults.surfaces(
+                throttle, elevator, aileron, rudder
+            )
         n = self._nodes
         for node in self._throttles:
             node.set_double_value(throttle)

@@ -103,6 +103,11 @@ PROPS: dict[str, Prop] = {
     "aileron_pos": Prop("fcs/aileron-pos-norm", "norm"),
     "left_aileron_pos": Prop("fcs/left-aileron-pos-norm", "norm"),
     "rudder_pos": Prop("fcs/rudder-pos-norm", "norm"),
+    # surface deflections in radians (a fault's degrees become the normalised command by them)
+    "elevator_pos_rad": Prop("fcs/elevator-pos-rad", "rad"),
+    "aileron_pos_rad": Prop("fcs/aileron-pos-rad", "rad"),
+    "left_aileron_pos_rad": Prop("fcs/left-aileron-pos-rad", "rad"),
+    "rudder_pos_rad": Prop("fcs/rudder-pos-rad", "rad"),
     # propulsion (engine 0 by its unindexed name; every engine in ENGINE_PROPS)
     "set_running": Prop("propulsion/set-running", "enum"),  # -1: InitRunning of all engines
     "fuel_freeze": Prop("propulsion/fuel_freeze", "bool"),  # 1: no fuel burnt (the trim)

@@ -38,6 +38,8 @@ class JSBSimAircraft:
         self.trim: TrimResult | None = None
         self.last: SurfaceCommand | None = None
         self._state: AircraftState | None = None
+        # a stuck airspeed sensor: the airspeed the autopilot's loop sees (None: the truth)
+        self.sensed_airspeed_mps: float | None = None
 
     def trim_and_start(
         self, x_m: float, y_m: float, altitude_m: float, airspeed_mps: float, psi_rad: float
@@ -69,7 +71,10 @@ class JSBSimAircraft:
         return s[12], s[13], s[14], fx, fy, fz  # p_radps, q_radps, r_radps
 
     def step(self, cmd: AutopilotCommand) -> AircraftState:
-        out = self.autopilot.step(cmd, self._state)
+        s = self._state
+        if self.sensed_airspeed_mps is not None:
+            s = s._replace(airspeed_mps=self.sensed_airspeed_mps)
+        out = self.autopilot.step(cmd, s)
         self.plant.command(out.throttle_norm, out.elevator_norm, out.aileron_norm, out.rudder_norm)
         self.plant.run(self.ticks_per_step)
         self.last = out

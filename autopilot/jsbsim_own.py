@@ -62,6 +62,8 @@ class OwnAutopilotAircraft:
         self.trim: TrimResult | None = None
         self.last: SurfaceCommand | None = None
         self._state: AircraftState | None = None
+        # a stuck airspeed sensor: the airspeed the throttle's loop sees (None: the truth)
+        self.sensed_airspeed_mps: float | None = None
 
     def trim_and_start(
         self, x_m: float, y_m: float, altitude_m: float, airspeed_mps: float, psi_rad: float
@@ -97,7 +99,8 @@ class OwnAutopilotAircraft:
 
     def step(self, cmd: AutopilotCommand) -> AircraftState:
         t, s = self.trim, self._state
-        throttle, self._s_v = self._pid_v(self._s_v, cmd.airspeed_mps, s.airspeed_mps, t.throttle)
+        v = s.airspeed_mps if self.sensed_airspeed_mps is None else self.sensed_airspeed_mps
+        throttle, self._s_v = self._pid_v(self._s_v, cmd.airspeed_mps, v, t.throttle)
         lead = 0.0
         if cmd.turn_rate_ff_radps:  # the turn's bank, as a heading lead (module docstring)
             v = max(s.airspeed_mps, 1.0)

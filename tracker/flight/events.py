@@ -183,3 +183,22 @@ def log_held(mcap: McapLogger, rec: HeldRecorder | None) -> None:
         return
     for t_s, line in held_lines(rec):
         mcap.event(t_s, "warning", line)
+
+
+def log_faults(mcap: McapLogger, faults) -> None:
+    """Each timed event's start and end on /events at its sim time (name ``fault``)."""
+    if faults is None:
+        return
+    for tr in faults.transitions:
+        mcap.event(tr.t_s, "warning", f"event {tr.index} {tr.text}", name="fault")
+
+
+def fault_spans(faults) -> dict[str, np.ndarray]:
+    """The events' (start, end) times for fig5.png (end NaN: it lasts past the flight)."""
+    if faults is None or not faults.transitions:
+        return {}
+    spans: dict[int, list[float]] = {}
+    for tr in faults.transitions:
+        spans.setdefault(tr.index, [math.nan, math.nan])[0 if tr.starts else 1] = tr.t_s
+    starts, ends = zip(*spans.values(), strict=True)
+    return {"event_start_s": np.array(starts), "event_end_s": np.array(ends)}

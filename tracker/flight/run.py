@@ -146,6 +146,7 @@ def _judge(b: Built, scn: Scenario, f: _Flight, cols: dict) -> Analysis | None:
         if f.mcap:
             log_analysis(f.mcap, a, float(cols["t_s"][-1]), saturation_names(b))
             events.log_held(f.mcap, f.held)
+            events.log_faults(f.mcap, b.faults)
         return a
     finally:
         if f.mcap:
@@ -215,7 +216,7 @@ def _draw(fig: Fig5Process, scn: Scenario, b: Built, cols: dict[str, np.ndarray]
         fig.close()
         return
     title = f"{scn.name}: k_x = {b.design.kx:.3g}, k_y = {b.design.ky:.3g}, seed {scn.seed}"
-    fig.send(cols, out / "fig5.png", title)
+    fig.send({**cols, **events.fault_spans(b.faults)}, out / "fig5.png", title)
 
 
 def run_scenario(

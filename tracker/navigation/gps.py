@@ -116,11 +116,38 @@ class GpsNoise:
         )
 
 
+@dataclass(frozen=True)
+class GpsFaults:
+    """A scenario's GPS events on the tick clock: each (start_tick, end_tick, jump) acts on
+    the fixes taken at ticks start_tick <= k < end_tick: a dropout (``jump`` None) drops
+    them (the noise is drawn all the same: the realisation outside the events is the one
+    without them), a jump (north, east) m is added to them."""
+
+    windows: tuple[tuple[int, int, tuple[float, float] | None], ...]
+    ticks_per_step: int
+
+    def apply(self, step: int, fix: Fix) -> Fix | None:
+        """The fix taken at aircraft step ``step`` as the events leave it (None: dropped)."""
+        k = step * self.ticks_per_step
+        for start, end, jump in self.windows:
+            if start <= k < end:
+                if jump is None:
+                    return None
+                fix = (fix[0] + jump[0], fix[1] + jump[1], fix[2], fix[3])
+        return fix
+
+
 class GpsReceiver:
     """Fixes on the aircraft-step clock: the first at t = 0, then one every ``steps_per_fix``
     aircraft steps, each describing the aircraft ``latency_steps`` steps earlier."""
 
-    def __init__(self, noise: GpsNoise, steps_per_fix: int, latency_steps: int = 0):
+    def __init__(
+        self,
+        noise: GpsNoise,
+        steps_per_fix: int,
+        latency_steps: int = 0,
+        faults: GpsFaults | None = None,
+    ):
         if steps_per_fix < 1 or latency_steps < 0:
             raise ValueError(f"bad GPS timing: {steps_per_fix} steps per fix, {latency_steps}")
         self.noise = noise
@@ -130,6 +157,7 @@ class GpsReceiver:
             deque(maxlen=latency_steps) if latency_steps else None
         )
         self._steps = 0
+        self.faults = faults  # dropouts and jumps (None: none)
 
     def start(self, state0: AircraftState) -> Fix:
         """The fix at t = 0 (the history before it is the initial state)."""
@@ -147,7 +175,8 @@ class GpsReceiver:
         self._steps += 1
         if self._steps % self.steps_per_fix:
             return None
-        return self.noise.fix(described)
+        fix = self.noise.fix(described)
+        return fix if self.faults is None else self.faults.apply(self._steps, fix)
 
     def steps(self, states: list[AircraftState]) -> list[tuple[int, Fix]]:
         """``step`` of each state in turn, in one call: (index in ``states``, fix) of the
@@ -159,4 +188,8 @@ class GpsReceiver:
         self._steps = k + len(states)
         first = n - 1 - k % n  # the index of the first step whose count is a multiple of n
         fix = self.noise.fix
-        return [(j, fix(described[j])) for j in range(first, len(states), n)]
+        fixes = [(j, fix(described[j])) for j in range(first, len(states), n)]
+        if self.faults is None:
+            return fixes
+        kept = ((j, self.faults.apply(k + j + 1, f)) for j, f in fixes)
+        return [(j, f) for j, f in kept if f is not None]

@@ -23,6 +23,7 @@ from tracker.navigation.sensors import split_seed
 from tracker.plugins import resolve
 from tracker.reference.generator import ReferenceGenerator
 from tracker.reference.mission import Mission, MissionGenerator
+from tracker.sim.fault_apply import FaultedAircraft, with_events
 from tracker.sim.kinds import aircraft_kind
 from tracker.sim.loop import Aircraft, Guard, LoopConfig, Navigation, run_loop
 from tracker.sim.nav_build import navigation_block
@@ -49,6 +50,7 @@ class Built:
     guard: Guard
     bank_limit_rad: float | None = None  # the autopilot's; None: the aircraft has no bank
     mission: Mission | None = None  # the reference's exact path, timing and marks
+    faults: FaultedAircraft | None = None  # the scenario's events on the aircraft (their log)
 
     def fly(self, n_ticks: int, observers=()):
         """Run the tracking loop on these parts."""
@@ -91,11 +93,14 @@ def build(scn: Scenario) -> Built:
         plant.bank_limit_rad,
     )
     law = entry.build(law_spec.resolved_params(), ctx)
+    aircraft, nav, faulted = with_events(
+        scn, plant.aircraft, plant.initial, _navigation(scn, rngs, plant.aircraft)
+    )
     return Built(
-        plant.aircraft,
+        aircraft,
         plant.initial,
         gen,
-        _navigation(scn, rngs, plant.aircraft),
+        nav,
         LoopConfig(scn.rates, scn.altitude_m),
         law,
         env,
@@ -106,6 +111,7 @@ def build(scn: Scenario) -> Built:
         plant.guard,
         plant.bank_limit_rad,
         scn.mission(),
+        faulted,
     )
 
 

@@ -52,6 +52,10 @@ class AircraftKind:
     # a kind flown by an autopilot kind of ``autopilot.kinds``: (scn) -> its profile, loaded
     # once at validation (``Scenario.autopilot_profile``); None: it flies no profile
     load_profile: str | Callable | None = None
+    # the kinds of timed event (``tracker.sim.faults.KINDS``) that can act on it, and its
+    # fault target: (aircraft) -> what the events do to it (``tracker.sim.fault_apply``)
+    faults: frozenset[str] = frozenset({"gps", "airspeed"})
+    fault_target: str | Callable | None = None
 
     def __post_init__(self) -> None:
         unknown = self.acts_on - KIND_KEYS.keys()
@@ -69,6 +73,8 @@ AIRCRAFT.register(
         "eqs. (1)-(4) with first- or second-order inner loops (the kinematic section)",
         acts_on=frozenset({"kinematic"}),
         built_at_plan=True,
+        faults=frozenset({"gps", "airspeed", "wind"}),
+        fault_target="tracker.sim.fault_apply:kinematic_target",
     )
 )
 AIRFRAMES = AIRCRAFT.register(
@@ -79,6 +85,8 @@ AIRFRAMES = AIRCRAFT.register(
         acts_on=frozenset(KIND_KEYS.keys() - {"kinematic"}),
         check_name="tracker.sim.plant_jsbsim:check_airframe_name",
         load_profile="tracker.sim.plant_jsbsim:load_scenario_profile",
+        faults=frozenset({"actuator", "engine", "gps", "airspeed", "gust", "wind"}),
+        fault_target="aircraft.jsbsim_faults:jsbsim_target",
     )
 )
 

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 from tracker.navigation import ekf
 from tracker.navigation.ekf_design import EkfDesign, manoeuvre_noise
 from tracker.navigation.ekf_nav import ekf_block
-from tracker.navigation.gps import GpsErrors, GpsNoise, GpsReceiver
+from tracker.navigation.gps import GpsErrors, GpsFaults, GpsNoise, GpsReceiver
 from tracker.navigation.imu import Imu
 from tracker.navigation.raw import FixNav
 from tracker.navigation.sensors import WhiteSensor
@@ -98,10 +98,22 @@ def _sensors(
         g.sigma_white_m,
     )
     noise = GpsNoise(errors, per_fix / scn.sim_hz, rngs["gps"], rngs["gps_velocity"])
-    receiver = GpsReceiver(noise, per_fix // step, latency // step)
+    receiver = GpsReceiver(noise, per_fix // step, latency // step, gps_faults(scn, step))
     heading = WhiteSensor(h.sigma_rad, h.bias_rad, rngs["heading"])
     airspeed = WhiteSensor(a.sigma_mps, 0.0, rngs["airspeed"])
     return receiver, heading, airspeed
+
+
+def gps_faults(scn: Scenario, ticks_per_step: int) -> GpsFaults | None:
+    """The scenario's GPS events (dropouts and jumps) on the tick clock, None without any."""
+    from tracker.sim.faults import schedule
+
+    windows = tuple(
+        (s.start_tick, s.end_tick, s.event.gps.jump_m)
+        for s in schedule(scn.events, scn.sim_hz, scn.n_ticks)
+        if s.event.gps is not None
+    )
+    return GpsFaults(windows, ticks_per_step) if windows else None
 
 
 def _design(scn: Scenario) -> EkfDesign:

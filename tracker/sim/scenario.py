@@ -5,7 +5,8 @@ integer division of the sim rate, and f_s a natural multiple of f_c (eq. 29): ch
 A malformed scenario raises ``ScenarioError`` with one line naming the key and the reason.
 The aircraft's kind (``tracker.sim.kinds``) says which keys act on it and how its name is
 checked; a kind that flies an autopilot has its profile loaded here, once, and the build reads
-it (``Scenario.autopilot_profile``).
+it (``Scenario.autopilot_profile``). Over 300 lines: the scenario's cross-key checks, the
+overrides and the loader belong together (one way to a ``Scenario``).
 """
 
 from __future__ import annotations
@@ -33,6 +34,7 @@ from tracker.reference.generator import Segment
 from tracker.sim.dispersions import MonteCarloSpec
 from tracker.sim.errors import ScenarioError
 from tracker.sim.estimators import estimator_entry
+from tracker.sim.faults import MAX_EVENTS, EventSpec, check_events
 from tracker.sim.kinds import KIND_KEYS, aircraft_kind
 from tracker.sim.mission_spec import TrajectorySpec
 from tracker.sim.nav_sections import NavigationSpec
@@ -81,6 +83,7 @@ class Scenario(Frozen):
     metrics: MetricsSpec = MetricsSpec()
     log: LogSpec = LogSpec()
     montecarlo: MonteCarloSpec | None = None  # used by `uavtrack-sim batch` only
+    events: tuple[EventSpec, ...] = Field((), max_length=MAX_EVENTS)  # timed faults (faults.py)
     _profile: object = PrivateAttr(None)  # the aircraft kind's autopilot profile, loaded once
 
     @field_validator("name")
@@ -153,6 +156,7 @@ class Scenario(Frozen):
         """A key that cannot act on this aircraft's kind is refused, not silently ignored
         (default values pass, so a resolved scenario loads again)."""
         kind = aircraft_kind(self.aircraft)
+        check_events(self.events, self.duration_s, kind.faults, self.aircraft)
         for key, needs in KIND_KEYS.items():
             if key not in kind.acts_on and self._given(key):
                 raise ValueError(

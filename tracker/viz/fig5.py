@@ -115,12 +115,33 @@ PLOTTED = (
     "y_m",
 )
 MAX_POINTS = 5000
+EVENT_KEYS = ("event_start_s", "event_end_s")  # the timed events, not subsampled
 
 
 def _plotted(cols: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     """The columns the figure draws, every step-th sample of a long run (<= 2 MAX_POINTS)."""
     step = max(1, cols["t_s"].size // MAX_POINTS)
-    return {k: cols[k][::step] for k in PLOTTED}
+    out = {k: cols[k][::step] for k in PLOTTED}
+    for k in EVENT_KEYS:  # the timed events' spans (tracker.flight.events.fault_spans)
+        if k in cols:
+            out[k] = cols[k]
+    return out
+
+
+def mark_events(axes, cols: dict[str, np.ndarray]) -> int:
+    """A shaded span (or a line, for one lasting to the end) per timed event on the time
+    panels; the number of events marked."""
+    starts, ends = cols.get("event_start_s"), cols.get("event_end_s")
+    if starts is None:
+        return 0
+    for i, (t0, t1) in enumerate(zip(starts, ends, strict=True)):
+        for a in axes:
+            label = "event" if i == 0 and a is axes[0] else None
+            if np.isnan(t1):
+                a.axvline(t0, color="tab:red", lw=1.0, ls=":", label=label)
+            else:
+                a.axvspan(t0, t1, color="tab:red", alpha=0.12, label=label)
+    return len(starts)
 
 
 def plot_fig5(cols: dict[str, np.ndarray], path: Path, title: str = "") -> None:
@@ -152,6 +173,7 @@ def plot_fig5(cols: dict[str, np.ndarray], path: Path, title: str = "") -> None:
     ax[5].plot(cols["y_r_m"], cols["x_r_m"], "k--", lw=0.8, label="reference")
     ax[5].plot(cols["y_m"], cols["x_m"], lw=1.0, label="flown")
     ax[5].set(xlabel="east y [m]", ylabel="north x [m]", aspect="equal")
+    mark_events(ax[:5], cols)
     for a in ax[:5]:
         a.set_xlabel("t [s]")
     for i, a in enumerate(ax):
