@@ -29,7 +29,7 @@ from aircraft.jsbsim_load import JSBSimError
 
 ORDER = ("throttle", "elevator", "aileron", "rudder")  # the plant's ``command`` arguments
 _POS = {"throttle": "throttle_pos", "elevator": "elevator_pos", "rudder": "rudder_pos"}
-MIN_NORM = 1e-3  # |position| below which its rad/norm ratio is not read from it
+MIN_NORM = 1e-12  # |position| below which its rad/norm ratio is not read (exact in doubles)
 
 
 class SurfaceFaults:

@@ -90,12 +90,39 @@ def draw_params(spec: MonteCarloSpec, base: dict, root_seed: int, index: int) ->
     if spec.law is not None:
         vals = spec.law.values
         out["law"] = swept["law"] if spec.law.dist == "grid" else vals[int(rng.integers(len(vals)))]
+    out.update(_event_draws(spec, rng, index))  # last: the earlier draws are unchanged
     out["seed"] = run_seed(root_seed, index)
     grids = [name for name in ORDER if isinstance(sources[name], Grid)]
     grids += ["k_x", "k_y"] if spec.gains is not None else []
     if grids:  # what the report may sweep over: the grids only, never a random draw
         out["grid"] = grids
     return out
+
+
+def _event_draws(spec: MonteCarloSpec, rng: np.random.Generator, index: int) -> dict:
+    """The timed events' draws (``montecarlo.events``), as ``event<i>.<key>`` parameters."""
+    out: dict = {}
+    for e in spec.events:
+        for key, d in (("at_s", e.at_s), ("happens", e.happens), *sorted(e.values.items())):
+            if d is None:
+                continue
+            if isinstance(d, Grid):
+                raise ValueError(f"montecarlo.events: event {e.event}'s {key} cannot be a grid")
+            v = d.draw(rng)
+            if not math.isfinite(v):
+                raise ValueError(f"montecarlo.events: run {index} draws {v} for {key}")
+            out[f"event{e.event}.{key}"] = v
+    return out
+
+
+def event_overrides(params: dict) -> list[tuple[str, object]]:
+    """The scenario overrides of the events' draws: ``events.<i>.<key>``."""
+    ov: list[tuple[str, object]] = []
+    for name, v in params.items():
+        if (m := re.fullmatch(r"event([0-9]+)\.(.+)", name)) is not None:
+            key = m.group(2)
+            ov.append((f"events.{m.group(1)}.{key}", bool(v) if key == "happens" else v))
+    return ov
 
 
 def grid_cell(sources: dict, index: int) -> dict:
@@ -148,7 +175,7 @@ def overrides_for(
         ov.append(("tracker.gains", {"k_x": params["k_x"], "k_y": params["k_y"]}))
     if "law" in params:
         ov.append(("tracker.law", params["law"]))
-    return ov + _aircraft_overrides(params, base, work_dir, write)
+    return ov + event_overrides(params) + _aircraft_overrides(params, base, work_dir, write)
 
 
 def _aircraft_overrides(

@@ -102,7 +102,12 @@ def print_summary(s: dict) -> None:
             print(f"  {k:4d}  {reason}")
 
 
-FIGURES = ("position_error.png", "histograms.png", "metric_vs_params.png")
+FIGURES = (
+    "position_error.png",
+    "histograms.png",
+    "metric_vs_params.png",
+    "verdict_vs_params.png",
+)
 
 
 def check_figures(out: Path) -> None:
@@ -131,6 +136,7 @@ def figures(rows: list[dict], out: Path) -> list[Path]:
         ("position_error.png", _error_figure),
         ("histograms.png", _histograms),
         ("metric_vs_params.png", _params_figure),
+        ("verdict_vs_params.png", _verdict_figure),
         ("sweep", _sweep_figure),
     ):
         if name == "sweep":
@@ -215,5 +221,40 @@ def _params_figure(plt, rows: list[dict], done: list[dict]):
         ax.plot([p for p, _ in pts], [y for _, y in pts], ".")
         ax.set(xlabel=k, ylabel="rms_pos_err_m")
         ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+def outcome(row: dict) -> str:
+    """A run's outcome: its tracking verdict when it completed, else its status (diverged)."""
+    return verdict(row) if row["status"] == "completed" else row["status"]
+
+
+def _verdict_figure(plt, rows: list[dict], done: list[dict]):
+    """Each run's outcome against each drawn number of a timed event (``event<i>.<key>``, the
+    fault's time, size, whether it happened); None when no event is dispersed."""
+    keys = sorted(
+        {
+            k
+            for r in rows
+            for k, v in (r.get("params") or {}).items()
+            if k.startswith("event") and finite(v) is not None
+        }
+    )
+    if not keys:
+        return None
+    cats = sorted({outcome(r) for r in rows})
+    fig, axes = plt.subplots(1, len(keys), figsize=(3.8 * len(keys), 3.4), squeeze=False)
+    for ax, k in zip(axes[0], keys, strict=True):
+        for c in cats:
+            pts = [
+                p
+                for r in rows
+                if outcome(r) == c and (p := finite((r.get("params") or {}).get(k))) is not None
+            ]
+            ax.plot(pts, [cats.index(c)] * len(pts), "o", alpha=0.5, label=f"{c} ({len(pts)})")
+        ax.set(xlabel=k, yticks=range(len(cats)), yticklabels=cats, ylim=(-0.5, len(cats) - 0.5))
+        ax.grid(alpha=0.3)
+    axes[0][0].legend(fontsize=7, loc="best")
     fig.tight_layout()
     return fig

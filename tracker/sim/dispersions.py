@@ -57,6 +57,16 @@ class Choice(Frozen):
         return float(self.values[int(rng.integers(len(self.values)))])
 
 
+class Bernoulli(Frozen):
+    """1 with probability p, else 0 (an event that happens or not: its ``happens``)."""
+
+    dist: Literal["bernoulli"]
+    p: float = Field(ge=0, le=1)
+
+    def draw(self, rng: np.random.Generator) -> float:
+        return 1.0 if rng.random() < self.p else 0.0
+
+
 class Grid(Frozen):
     """A sweep: run i flies one cell of the product of every grid of the section (the grids
     in the order of ``tracker.batch.montecarlo.GRID_ORDER``, the first varying slowest), cell
@@ -69,7 +79,7 @@ class Grid(Frozen):
         raise TypeError("a grid is not drawn: its value follows from the run index")
 
 
-Dist = Annotated[Fixed | Normal | Uniform | Choice | Grid, Field(discriminator="dist")]
+Dist = Annotated[Fixed | Normal | Uniform | Choice | Bernoulli | Grid, Field(discriminator="dist")]
 
 
 class LawDisp(Frozen):
@@ -107,6 +117,28 @@ class GainSweep(Frozen):
     k_y: tuple[Annotated[float, Field(gt=0, le=10)], ...] = Field(min_length=1)
 
 
+class EventDisp(Frozen):
+    """The draws of one of the scenario's timed events (``events.<event>``): its start, whether
+    it happens (a ``bernoulli``), and any of its numbers by their key inside the event
+    (``actuator.value_deg``, ``engine.thrust_fraction``, ``gps.jump_m.0``, ...)."""
+
+    event: int = Field(ge=0, description="the event's index in the scenario's events list")
+    at_s: Dist | None = Field(None, description="the event's start, s")
+    happens: Dist | None = Field(None, description="1: it happens, 0: not (a bernoulli)")
+    values: dict[str, Dist] = Field(
+        {}, max_length=20, description="a number of the event by its dotted key in the event"
+    )
+
+    @model_validator(mode="after")
+    def _keys(self) -> EventDisp:
+        for key in self.values:
+            if not all(part.isidentifier() or part.isdigit() for part in key.split(".")):
+                raise ValueError(f"values: {key!r} is not a dotted key inside the event")
+            if key.split(".")[0] in ("at_s", "happens"):
+                raise ValueError(f"values: {key} is drawn by its own key, not under values")
+        return self
+
+
 class MonteCarloSpec(Frozen):
     runs: int = Field(100, ge=1, le=MAX_RUNS)
     initial_error: InitialErrorDisp = InitialErrorDisp()
@@ -118,3 +150,4 @@ class MonteCarloSpec(Frozen):
     inner_bw_scale: Dist | None = None  # kinematic aircraft: both inner-loop bandwidths
     gains: GainSweep | None = None
     law: LawDisp | None = None
+    events: tuple[EventDisp, ...] = Field((), max_length=100)  # the timed events' draws
