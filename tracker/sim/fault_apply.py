@@ -27,6 +27,8 @@ from tracker.sim.faults import Scheduled
 class FaultTarget(Protocol):
     """What an aircraft kind lets an event do to it (only the kinds it declares are called)."""
 
+    def wind_ne_mps(self) -> tuple[float, float]: ...
+
     def set_wind(self, north_mps: float, east_mps: float) -> None: ...
 
     def start_gust(self, gust) -> None: ...
@@ -43,6 +45,9 @@ class KinematicFaults:
 
     def __init__(self, aircraft) -> None:
         self._ac = aircraft
+
+    def wind_ne_mps(self) -> tuple[float, float]:
+        return self._ac.wind_n_mps, self._ac.wind_e_mps
 
     def set_wind(self, north_mps: float, east_mps: float) -> None:
         self._ac.wind_n_mps, self._ac.wind_e_mps = north_mps, east_mps
