@@ -45,7 +45,8 @@ def summary(out):
 
 @pytest.mark.parametrize("scenario", SCENARIOS, ids=lambda p: p.stem)
 def test_every_shipped_scenario_runs_end_to_end(tmp_path, scenario):
-    rc, out = run(tmp_path, scenario, "--set", "duration_s=60", "--set", "t_settle_s=30")
+    # nominal: a fault scenario's events are flown by tests/e2e/test_fault_runs.py
+    rc, out = run(tmp_path, scenario, "--set", "duration_s=60", "t_settle_s=30", "events=[]")
     assert rc == 0
     s = summary(out)
     assert s["status"] == "completed" and s["sim_time_s"] == pytest.approx(60.0)

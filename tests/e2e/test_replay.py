@@ -29,6 +29,7 @@ def fly(tmp_path, scenario, name, seconds=30):
                 f"duration_s={seconds}",
                 "--set",
                 "t_settle_s=0",
+                "events=[]",  # the nominal flight (a fault scenario's events: test_fault_runs)
             ]
         )
         == 0

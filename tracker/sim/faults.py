@@ -31,6 +31,7 @@ from pydantic import Field, model_validator
 from tracker.config import Frozen
 
 SURFACES = ("aileron", "elevator", "rudder", "throttle")
+MAX_TIME_S = 36_000.0  # MAX_DURATION_S of tracker.sim.sections: no event outlasts a flight
 MAX_EVENTS = 1000  # events of one scenario: each is checked per aircraft step while active
 KINDS = ("actuator", "engine", "gps", "airspeed", "gust", "wind", "link")
 # what each kind needs of the aircraft kind (``tracker.sim.kinds``: the ``faults`` it offers)
@@ -153,9 +154,12 @@ class LinkFault(Frozen):
 class EventSpec(Frozen):
     """One timed event: when it starts, how long it lasts, and exactly one kind."""
 
-    at_s: float = Field(ge=0, description="when the event starts, s of sim time")
+    at_s: float = Field(ge=0, le=MAX_TIME_S, description="when the event starts, s of sim time")
     duration_s: float | None = Field(
-        None, gt=0, description="how long it lasts, s (absent: to the end of the flight)"
+        None,
+        gt=0,
+        le=MAX_TIME_S,
+        description="how long it lasts, s (absent: to the end of the flight)",
     )
     happens: bool = Field(
         True, description="false: the event is skipped (a Monte-Carlo bernoulli draw)"
