@@ -25,7 +25,7 @@ def _events(*events) -> tuple[EventSpec, ...]:
 
 
 def test_events_start_and_end_on_the_integer_tick_clock():
-    """tick = round(at_s * sim_hz); without duration_s an event lasts past the last tick."""
+    """The tick is round(at_s * sim_hz); without duration_s an event lasts past the last tick."""
     ev = _events(
         {"at_s": 1.004, "duration_s": 2.0, "gps": {"dropout": True}},
         {"at_s": 3.0, "wind": {"north_mps": 1.0}},
