@@ -28,4 +28,4 @@ montecarlo:
       at_s: {dist: uniform, low: 100.0, high: 400.0}
       happens: {dist: bernoulli, p: 0.5}
       values:
-        actuator.value_deg: {dist: uniform, low: -5.0, high: 5.0}
+        - {key: actuator.value_deg, draw: {dist: uniform, low: -5.0, high: 5.0}}

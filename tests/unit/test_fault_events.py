@@ -89,7 +89,12 @@ def test_montecarlo_draws_an_events_time_size_and_whether_it_happens():
                     "event": 0,
                     "at_s": {"dist": "uniform", "low": 10.0, "high": 40.0},
                     "happens": {"dist": "bernoulli", "p": 0.3},
-                    "values": {"actuator.value_deg": {"dist": "uniform", "low": -5, "high": 5}},
+                    "values": [
+                        {
+                            "key": "actuator.value_deg",
+                            "draw": {"dist": "uniform", "low": -5, "high": 5},
+                        }
+                    ],
                 }
             ]
         },

@@ -103,11 +103,10 @@ def _event_draws(spec: MonteCarloSpec, rng: np.random.Generator, index: int) -> 
     """The timed events' draws (``montecarlo.events``), as ``event<i>.<key>`` parameters."""
     out: dict = {}
     for e in spec.events:
-        for key, d in (("at_s", e.at_s), ("happens", e.happens), *sorted(e.values.items())):
+        values = [(v.key, v.draw) for v in e.values]
+        for key, d in (("at_s", e.at_s), ("happens", e.happens), *values):
             if d is None:
                 continue
-            if isinstance(d, Grid):
-                raise ValueError(f"montecarlo.events: event {e.event}'s {key} cannot be a grid")
             v = d.draw(rng)
             if not math.isfinite(v):
                 raise ValueError(f"montecarlo.events: run {index} draws {v} for {key}")

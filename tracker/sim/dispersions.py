@@ -61,7 +61,7 @@ class Bernoulli(Frozen):
     """1 with probability p, else 0 (an event that happens or not: its ``happens``)."""
 
     dist: Literal["bernoulli"]
-    p: float = Field(ge=0, le=1)
+    p: float = Field(ge=0, le=1, description="the probability of 1")
 
     def draw(self, rng: np.random.Generator) -> float:
         return 1.0 if rng.random() < self.p else 0.0
@@ -117,25 +117,43 @@ class GainSweep(Frozen):
     k_y: tuple[Annotated[float, Field(gt=0, le=10)], ...] = Field(min_length=1)
 
 
+class EventValueDisp(Frozen):
+    """One number of an event drawn: its dotted key inside the event, and its distribution."""
+
+    key: str = Field(
+        min_length=1,
+        max_length=100,
+        description="the number's key inside the event (actuator.value_deg, gps.jump_m.0, ...)",
+    )
+    draw: Dist = Field(description="its distribution")
+
+    @model_validator(mode="after")
+    def _key(self) -> EventValueDisp:
+        parts = self.key.split(".")
+        if not all(p.isidentifier() or p.isdigit() for p in parts):
+            raise ValueError(f"key: {self.key!r} is not a dotted key inside the event")
+        if parts[0] in ("at_s", "happens"):
+            raise ValueError(f"key: {self.key} is drawn by its own key, not under values")
+        if isinstance(self.draw, Grid):
+            raise ValueError("draw: an event's number is drawn, not swept (no grid)")
+        return self
+
+
 class EventDisp(Frozen):
     """The draws of one of the scenario's timed events (``events.<event>``): its start, whether
-    it happens (a ``bernoulli``), and any of its numbers by their key inside the event
-    (``actuator.value_deg``, ``engine.thrust_fraction``, ``gps.jump_m.0``, ...)."""
+    it happens (a ``bernoulli``), and any of its numbers by their key inside the event."""
 
     event: int = Field(ge=0, description="the event's index in the scenario's events list")
     at_s: Dist | None = Field(None, description="the event's start, s")
     happens: Dist | None = Field(None, description="1: it happens, 0: not (a bernoulli)")
-    values: dict[str, Dist] = Field(
-        {}, max_length=20, description="a number of the event by its dotted key in the event"
+    values: tuple[EventValueDisp, ...] = Field(
+        (), max_length=20, description="numbers of the event drawn, each by its key"
     )
 
     @model_validator(mode="after")
-    def _keys(self) -> EventDisp:
-        for key in self.values:
-            if not all(part.isidentifier() or part.isdigit() for part in key.split(".")):
-                raise ValueError(f"values: {key!r} is not a dotted key inside the event")
-            if key.split(".")[0] in ("at_s", "happens"):
-                raise ValueError(f"values: {key} is drawn by its own key, not under values")
+    def _no_grid(self) -> EventDisp:
+        if isinstance(self.at_s, Grid) or isinstance(self.happens, Grid):
+            raise ValueError("an event's at_s and happens are drawn, not swept (no grid)")
         return self
 
 
