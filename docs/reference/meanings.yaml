@@ -19,6 +19,9 @@ scenario:
     `jsbsim` (the airframe's own JSBSim autopilot, its heading and altitude holds, Python
     closing only the airspeed loop; needs a `kind: jsbsim` profile: the c172x ships one).
     Refused on the kinematic aircraft
+  profile_check: >-
+    refuse a profile made for another airframe (its record: name and XML hash); false flies it
+    anyway, with a warning
   kinematic: "inner loops of the kinematic aircraft, eqs. (3)-(4)"
   kinematic.airspeed_bw_hz: "bandwidth of the kinematic aircraft's airspeed loop"
   kinematic.heading_bw_hz: "bandwidth of the kinematic aircraft's heading loop"
@@ -59,6 +62,18 @@ scenario:
   trajectory.segments[].omega_r_radps: "reference turn rate omega_r at the segment's start (positive turns right)"
   trajectory.segments[].v_r_end_mps: "V_r at the segment's end (a linear ramp); default constant"
   trajectory.segments[].omega_r_end_radps: "omega_r at the segment's end (a linear ramp); default constant"
+  trajectory.path[].line: "a straight piece, in the heading the last piece ended with"
+  trajectory.path[].line.length_m: "the line's length"
+  trajectory.path[].arc.radius_m: "the arc's radius"
+  trajectory.path[].arc.angle_deg: "the angle the arc turns through; positive turns right (clockwise seen from above), as omega_r > 0"
+  trajectory.waypoints: "the path as points joined by lines and tangent arcs (fillets); the start pose is the first point, heading to the second"
+  trajectory.waypoints.points: "the points `[x_m, y_m]` (north, east) in the order flown"
+  trajectory.waypoints.fillet_radius_m: "radius of the tangent arc at each inner waypoint; one that does not fit between its legs is refused naming the waypoint"
+  trajectory.speed.v_r_mps: "a constant reference speed V_r along the path"
+  trajectory.speed.arrive_at_s: "the time the path's end is reached: the constant V_r that does so (refused when outside the envelope)"
+  trajectory.speed.profile: "a speed schedule along the path, linear in the arc length s between its points"
+  trajectory.speed.profile[].s_m: "arc length along the path where this speed holds"
+  trajectory.speed.profile[].v_r_mps: "the reference speed V_r at that arc length"
   tracker: "the outer loop: the law, its gains and rate, the envelope"
   tracker.law: >-
     the tracking law, by its registry name, or `{kind: NAME, ...its own keys}` (the law
@@ -145,6 +160,12 @@ scenario:
     `wind_at_20ft_mps` and the severity only switches it on; from 2000 ft (609.6 m) the
     severity alone sets it; blended between
   turbulence.severity: "0 is off, 1-7 the probability-of-exceedance curve (3 light, 4 moderate, 6 severe)"
+  turbulence.gust.start_s: "when the discrete 1 - cos gust (MIL-F-8785C) starts, on the tick clock"
+  turbulence.gust.hold_s: "how long the gust holds its peak"
+  turbulence.gust.decay_s: "how long the gust takes to fall back (1 - cos)"
+  turbulence.gust.north_mps: "peak gust velocity toward north, added to the steady wind"
+  turbulence.gust.east_mps: "peak gust velocity toward east, added to the steady wind"
+  turbulence.gust.down_mps: "peak gust velocity downward, added to the steady wind"
   turbulence.wind_at_20ft_mps: "the wind at 20 ft that sets the intensity at low altitude; > 0 when severity > 0"
   t_settle_s: "metrics are taken over t >= t_settle_s; must be below `duration_s` (checked at load)"
   metrics: "how a run is judged (see the verdict)"
@@ -235,6 +256,8 @@ profile:
   LoopPoint.phase_margin_deg: "the loop's phase margin there"
   LoopPoint.gain_margin_db: "the loop's gain margin there"
   LoopPoint.overshoot_pct: "its step's overshoot on the linear model"
+  airframe.name: "the airframe this profile was made for (a scenario flying it on another is refused unless `profile_check: false`)"
+  airframe.xml_sha256: "SHA-256 of that airframe's XML when the profile was made"
   kind: "which autopilot flies the airframe: `python` (the profile's PID loops) or `jsbsim` (its own JSBSim autopilot)"
   envelope: "the airspeed envelope: the tracker's V_c is clipped to it"
   guard.max_bank_deg: "a bank beyond this declares the flight diverged"
@@ -262,6 +285,7 @@ profile:
   tuned.speeds_mps: "the airspeeds the gains were designed at"
   tuned.stall_mps: "the lowest airspeed that trims"
   tuned.loops: "each loop's report, by loop name"
+  tuned.loops.<name>.missed: "the design targets this loop missed (empty: all met)"
   tuned.loops.<name>.limited_by: "what stopped its bandwidth from going higher"
   tuned.loops.<name>.points: "the designed loop at each airspeed"
   signs.elevator: "+1: a positive elevator command pitches the nose down, as the loops assume; -1 reversed"
