@@ -72,7 +72,9 @@ def fly_and_digest(scenario: Path, duration_s: float = DURATION_S) -> dict[str, 
     from tracker.flight.run import run_scenario
     from tracker.sim.scenario import load_scenario
 
-    scn = load_scenario(scenario, [("duration_s", duration_s), ("t_settle_s", duration_s / 2)])
+    # nominal: a fault scenario's events (later than the window) fly in tests/e2e/test_fault_runs
+    ov = [("duration_s", duration_s), ("t_settle_s", duration_s / 2), ("events", [])]
+    scn = load_scenario(scenario, ov)
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "run"
         res = run_scenario(scn, out, progress=False, figure=False)

@@ -112,3 +112,23 @@ def test_bad_event_from_the_real_cli_is_one_line_and_exit_2(tmp_path):
         "events=[{at_s: 1, actuator: {surface: aileron, mode: stuck}}]",
     )
     assert_bad_input(res, "events.0.actuator", "kinematic", nothing_at=tmp_path / "o")
+
+
+def test_same_seed_same_faulted_log(tmp_path):
+    """A fault keeps the rule: same seed, bit-identical log (the aileron stuck at 2 deg and a
+    GPS jump, on JSBSim)."""
+    import sys
+
+    sys.path.insert(0, str(ROOT / "tools"))
+    from golden import digest_log
+
+    sets = (
+        "duration_s=20",
+        "trajectory.segments.0.duration_s=20",
+        "t_settle_s=5",
+        "events=[{at_s: 8, actuator: {surface: aileron, mode: stuck, value_deg: 2}},"
+        " {at_s: 5, gps: {jump_m: [10, -5]}}]",
+    )
+    logs = [_run(tmp_path, "fault_stuck_aileron", *sets, out=f"r{i}")[2] for i in (0, 1)]
+    a, b = (digest_log(d / "run.mcap") for d in logs)
+    assert a == b and a["/events"]["messages"] >= 4

@@ -9,12 +9,12 @@ import pytest
 
 from tests.helpers.cli import assert_bad_input, cli_here
 from tests.helpers.paths import ROOT
-from tests.helpers.scenarios import KINEMATIC, STRAIGHT
+from tests.helpers.scenarios import STRAIGHT
 from tracker.batch.montecarlo import draw_params, overrides_for
 from tracker.messages import AircraftState
 from tracker.navigation.gps import GpsErrors, GpsFaults, GpsNoise, GpsReceiver
 from tracker.sim.faults import EventSpec, link_lost, schedule
-from tracker.sim.scenario import ScenarioError, load_scenario
+from tracker.sim.scenario import load_scenario
 
 KIN = ROOT / "scenarios" / "circle_kinematic.yaml"
 JSB = ROOT / "scenarios" / "straight_line.yaml"
@@ -114,13 +114,11 @@ def test_montecarlo_draws_an_events_time_size_and_whether_it_happens():
     assert e.actuator.value_deg == draws[0]["event0.actuator.value_deg"]
 
 
-def test_montecarlo_draw_of_an_event_the_scenario_lacks_is_refused():
-    raw = {
-        **KINEMATIC,
-        "montecarlo": {"events": [{"event": 0, "at_s": {"dist": "fixed", "value": 1}}]},
-    }
-    with pytest.raises(ScenarioError, match="montecarlo.events: event 0"):
-        load_scenario(raw)
+def test_montecarlo_draw_of_an_event_the_scenario_lacks_is_refused_by_the_batch(capsys, tmp_path):
+    sets = ["montecarlo={events: [{event: 0, at_s: {dist: fixed, value: 1}}]}"]
+    out = tmp_path / "mc"
+    res = cli_here(capsys, "batch", KIN, "--runs", "1", "--out", out, "--set", *sets)
+    assert_bad_input(res, "montecarlo.events", nothing_at=out)
 
 
 BAD = [

@@ -90,7 +90,7 @@ def draw_params(spec: MonteCarloSpec, base: dict, root_seed: int, index: int) ->
     if spec.law is not None:
         vals = spec.law.values
         out["law"] = swept["law"] if spec.law.dist == "grid" else vals[int(rng.integers(len(vals)))]
-    out.update(_event_draws(spec, rng, index))  # last: the earlier draws are unchanged
+    out.update(_event_draws(spec, base, rng, index))  # last: the earlier draws are unchanged
     out["seed"] = run_seed(root_seed, index)
     grids = [name for name in ORDER if isinstance(sources[name], Grid)]
     grids += ["k_x", "k_y"] if spec.gains is not None else []
@@ -99,10 +99,13 @@ def draw_params(spec: MonteCarloSpec, base: dict, root_seed: int, index: int) ->
     return out
 
 
-def _event_draws(spec: MonteCarloSpec, rng: np.random.Generator, index: int) -> dict:
+def _event_draws(spec: MonteCarloSpec, base: dict, rng: np.random.Generator, index: int) -> dict:
     """The timed events' draws (``montecarlo.events``), as ``event<i>.<key>`` parameters."""
     out: dict = {}
+    n = len(base.get("events") or ())
     for e in spec.events:
+        if e.event >= n:  # at the batch's plan, before any run (``run`` ignores montecarlo)
+            raise ValueError(f"montecarlo.events: event {e.event} is not in events ({n} given)")
         values = [(v.key, v.draw) for v in e.values]
         for key, d in (("at_s", e.at_s), ("happens", e.happens), *values):
             if d is None:

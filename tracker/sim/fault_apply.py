@@ -178,7 +178,8 @@ def with_events(scn, aircraft, initial: AircraftState, nav):
     plan = schedule(scn.events, scn.sim_hz, scn.n_ticks)
     if not plan:
         return aircraft, nav, None
-    target = resolve(aircraft_kind(scn.aircraft).fault_target)(aircraft)
+    make = aircraft_kind(scn.aircraft).fault_target
+    target = resolve(make)(aircraft) if make is not None else None  # gps only: none needed
     faulted = FaultedAircraft(aircraft, plan, target, scn.n_ticks)
     faulted.start(initial)
     if any(s.event.airspeed is not None for s in plan):

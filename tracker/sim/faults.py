@@ -231,18 +231,9 @@ def schedule(events, sim_hz: float, n_ticks: int) -> tuple[Scheduled, ...]:
     return tuple(out)
 
 
-def check_events(
-    events, duration_s: float, offered: frozenset[str], aircraft: str, draws=()
-) -> None:
+def check_events(events, duration_s: float, offered: frozenset[str], aircraft: str) -> None:
     """ValueError naming ``events.i`` for an event at or after the end of the flight, or of a
-    kind the aircraft's kind does not offer (``offered``); naming ``montecarlo.events`` for a
-    draw of an event the scenario does not have (``draws``: its ``EventDisp``)."""
-    for d in draws:
-        if d.event >= len(events):
-            raise ValueError(
-                f"montecarlo.events: event {d.event} is not in the scenario's events "
-                f"({len(events)} given)"
-            )
+    kind the aircraft's kind does not offer (``offered``)."""
     for i, e in enumerate(events):
         if e.at_s >= duration_s:
             raise ValueError(

@@ -54,13 +54,20 @@ class AircraftKind:
     load_profile: str | Callable | None = None
     # the kinds of timed event (``tracker.sim.faults.KINDS``) that can act on it, and its
     # fault target: (aircraft) -> what the events do to it (``tracker.sim.fault_apply``)
-    faults: frozenset[str] = frozenset({"gps", "airspeed"})
+    faults: frozenset[str] = frozenset()
     fault_target: str | Callable | None = None
 
     def __post_init__(self) -> None:
         unknown = self.acts_on - KIND_KEYS.keys()
         if unknown:
             raise ValueError(f"aircraft kind {self.name}: unknown keys {sorted(unknown)}")
+        from tracker.sim.faults import KINDS
+
+        if not self.faults <= set(KINDS) or (self.faults - {"gps"} and self.fault_target is None):
+            raise ValueError(
+                f"aircraft kind {self.name}: faults {sorted(self.faults)} must be event kinds "
+                f"of {', '.join(KINDS)}, and all but gps need a fault_target"
+            )
         if self.load_profile is not None and not {"autopilot", "profile"} <= self.acts_on:
             raise ValueError(f"aircraft kind {self.name}: an autopilot takes autopilot, profile")
 

@@ -156,8 +156,7 @@ class Scenario(Frozen):
         """A key that cannot act on this aircraft's kind is refused, not silently ignored
         (default values pass, so a resolved scenario loads again)."""
         kind = aircraft_kind(self.aircraft)
-        draws = self.montecarlo.events if self.montecarlo else ()
-        check_events(self.events, self.duration_s, kind.faults, self.aircraft, draws)
+        check_events(self.events, self.duration_s, kind.faults, self.aircraft)
         for key, needs in KIND_KEYS.items():
             if key not in kind.acts_on and self._given(key):
                 raise ValueError(
