@@ -3,8 +3,9 @@
 JSBSim prints nothing (``JSBSIM_DEBUG=0``, set in ``aircraft/__init__.py`` before jsbsim is
 imported) and its log records go to the ``uavtrack.jsbsim`` Python logger. It writes no file
 and opens no socket: an aircraft's own ``<output>`` and ``<input>`` directives are removed
-before it is loaded (``_without_io_directives``), and every thruster gets the external force
-a loss of thrust sets (``aircraft/jsbsim_thrust.py``). An unknown name gets "did you mean
+before it is loaded (``_without_io_directives``); inside ``thrust_loss_forces()`` every
+thruster also gets the external force a loss of thrust sets (``aircraft/jsbsim_thrust.py``,
+loaded from a copy then). An unknown name gets "did you mean
 ...?". Over 300 lines: the safe loading is one concern (the directives, the notices, the
 console kept clean).
 """
@@ -18,6 +19,7 @@ import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Iterator
 from contextlib import contextmanager
+from contextvars import ContextVar
 from pathlib import Path
 
 import jsbsim
@@ -213,7 +215,7 @@ def _without_io_directives(model: str, aircraft_dir: Path) -> Iterator[Path]:
         raise JSBSimError(f"cannot read aircraft file {xml}: {exc}") from None
     top = tree.getroot()
     found = [el for el in top if el.tag in IO_DIRECTIVES]
-    forces = add_thrust_loss_forces(top)
+    forces = add_thrust_loss_forces(top) if _THRUST_LOSS.get() else 0
     if not found and not forces:
         yield aircraft_dir
         return
@@ -234,6 +236,19 @@ def _without_io_directives(model: str, aircraft_dir: Path) -> Iterator[Path]:
                 (copy / entry.name).symlink_to(entry.resolve())
         tree.write(copy / xml.name, encoding="utf-8", xml_declaration=True)
         yield Path(tmp)
+
+
+_THRUST_LOSS: ContextVar[bool] = ContextVar("thrust_loss_forces", default=False)
+
+
+@contextmanager
+def thrust_loss_forces() -> Iterator[None]:
+    """The models loaded inside carry the thrust-cancelling forces of a thrust_fraction."""
+    token = _THRUST_LOSS.set(True)
+    try:
+        yield
+    finally:
+        _THRUST_LOSS.reset(token)
 
 
 @contextmanager

@@ -1,6 +1,7 @@
 """A loss of thrust on a JSBSim aircraft (part of the JSBSim adapter): JSBSim's propellers
-have no run-time thrust factor, so every thruster carries an external force along the body x
-axis at its location (``jsbsim_load.add_thrust_loss_forces``, magnitude 0 until used). With a
+have no run-time thrust factor, so in a flight with a thrust_fraction event every thruster
+carries an external force along the body x axis at its location (added to the model while it
+loads: ``jsbsim_load.thrust_loss_forces``; magnitude 0 until used). With a
 ``thrust_fraction`` f the force is set, at every autopilot step, to -(1 - f) times the
 thruster's thrust of the last tick: the net thrust is f T along the thrust line (exact for a
 thrust line along body x; the force lags the thrust by one step)."""

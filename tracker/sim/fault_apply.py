@@ -4,7 +4,7 @@ starts and ends them on the tick clock, and the navigation wrapper of a stuck ai
 ``FaultedAircraft`` keeps the loop's ``Aircraft`` interface: before each step (of
 ``ticks_per_step`` ticks from tick k) it starts every event whose start tick falls in [k, k +
 step) and ends every one whose end tick does, so an event acts from the first aircraft step
-at or after its tick (the JSBSim autopilot's period, 1/60 s on the aerosonde; the kinematic
+at or after its tick (the JSBSim autopilot's period, 1/20 s on the aerosonde; the kinematic
 aircraft steps every tick). What an event does to the aircraft is its kind's fault target's
 (``FaultTarget``: the JSBSim adapter's in ``aircraft/jsbsim_faults.py``, the kinematic
 aircraft's here), declared by the aircraft kind (``tracker.sim.kinds``).
@@ -163,9 +163,6 @@ class StuckAirspeedNav:
 
     def measure(self, state: AircraftState) -> NavEstimate:
         return self.inner.measure(self._seen(state))
-
-    def __getattr__(self, name):  # the wrapped block's own attributes (the EKF's ``f``)
-        return getattr(self.inner, name)
 
 
 def with_events(scn, aircraft, initial: AircraftState, nav):

@@ -18,6 +18,7 @@ aerosonde's circle_wind, 5 m/s: rms 13.0 m with V_r's range, 23.2 m widened to 2
 
 from __future__ import annotations
 
+import contextlib
 import math
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -25,7 +26,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from aircraft.geo import Origin
-from aircraft.jsbsim_load import JSBSimError, check_airframe, held_notices
+from aircraft.jsbsim_load import JSBSimError, check_airframe, held_notices, thrust_loss_forces
 from aircraft.trim import TrimError
 from autopilot.kinds import AUTOPILOTS, make_aircraft
 from autopilot.profile import load_profile
@@ -183,8 +184,10 @@ def _build_jsbsim(
         )
     seed = int(rng.integers(2**31 - 1))
     origin = Origin(scn.origin.lat_deg, scn.origin.lon_deg)
+    loss = any(e.engine is not None and e.engine.thrust_fraction is not None for e in scn.events)
     try:
-        ac = make_aircraft(scn.aircraft, prof, scn.rates.dt_s, origin, seed)
+        with thrust_loss_forces() if loss else contextlib.nullcontext():
+            ac = make_aircraft(scn.aircraft, prof, scn.rates.dt_s, origin, seed)
     except JSBSimError as exc:  # an airframe JSBSim cannot load or drive
         raise ScenarioError(f"aircraft: {str(exc).splitlines()[0]}") from None
     s0 = trimmed_start(scn, ac, pose, v0_mps, seed)
