@@ -148,6 +148,12 @@ BAD = [
         ["events=[{at_s: 1, duration_s: 1, link: {down: [uav2]}}]"],
         ["events.0.link"],
     ),
+    (
+        "surface-under-the-own-autopilot",
+        ROOT / "scenarios" / "c172x_own_autopilot.yaml",
+        ["events=[{at_s: 1, actuator: {surface: rudder, mode: float}}]"],
+        ["events.0.actuator", "autopilot: python"],
+    ),
     ("two-kinds", KIN, ["events=[{at_s: 1, gps: {dropout: true}, wind: {}}]"], ["events.0"]),
     ("dropout-without-end", KIN, ["events=[{at_s: 1, gps: {dropout: true}}]"], ["events.0"]),
 ]

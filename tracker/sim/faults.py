@@ -231,9 +231,18 @@ def schedule(events, sim_hz: float, n_ticks: int) -> tuple[Scheduled, ...]:
     return tuple(out)
 
 
-def check_events(events, duration_s: float, offered: frozenset[str], aircraft: str) -> None:
-    """ValueError naming ``events.i`` for an event at or after the end of the flight, or of a
-    kind the aircraft's kind does not offer (``offered``)."""
+def check_events(
+    events, duration_s: float, offered: frozenset[str], aircraft: str, own_autopilot=False
+) -> None:
+    """ValueError naming ``events.i`` for an event at or after the end of the flight, of a
+    kind the aircraft's kind does not offer (``offered``), or a surface's fault where the
+    airframe's own JSBSim autopilot (``own_autopilot``) drives the surfaces past the adapter."""
+    for i, e in enumerate(events):
+        if own_autopilot and e.actuator is not None and e.actuator.surface != "throttle":
+            raise ValueError(
+                f"events.{i}.actuator: the airframe's own JSBSim autopilot drives its "
+                "surfaces past the adapter's command: a surface's fault needs autopilot: python"
+            )
     for i, e in enumerate(events):
         if e.at_s >= duration_s:
             raise ValueError(
