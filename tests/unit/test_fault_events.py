@@ -40,6 +40,14 @@ def test_events_start_and_end_on_the_integer_tick_clock():
     ]
 
 
+def test_engine_off_as_written_in_yaml_is_the_off_key():
+    """PyYAML reads ``{off: true}`` with the key false (YAML 1.1's boolean): still ``off``."""
+    from tracker.config import load_yaml
+
+    e = EventSpec.model_validate(load_yaml("{at_s: 1, engine: {off: true}}"))
+    assert e.engine.off is True and e.engine.thrust_fraction is None
+
+
 def test_link_hook_says_whose_messages_are_lost_at_each_tick():
     """The fleet's network asks ``link_lost(plan, k)``: the vehicles down at tick k."""
     ev = _events(

@@ -95,6 +95,14 @@ class EngineFault(Frozen):
     )
     off: bool = Field(False, description="true: the engine stops (the aircraft glides)")
 
+    @model_validator(mode="before")
+    @classmethod
+    def _yaml_off(cls, data):
+        """YAML 1.1 (PyYAML) reads the key ``off`` as the boolean false: it is ``off`` here."""
+        if isinstance(data, dict) and False in data and "off" not in data:
+            data = {("off" if k is False else k): v for k, v in data.items()}
+        return data
+
     @model_validator(mode="after")
     def _one(self) -> EngineFault:
         if (self.thrust_fraction is None) == (not self.off):
