@@ -13,6 +13,7 @@ import numpy as np
 from pydantic import Field, model_validator
 
 from tracker.config import Frozen
+from tracker.sim.registry import law_entry
 
 MAX_RUNS = 100_000  # runs of one batch: its plan holds every run's parameters in memory
 
@@ -90,8 +91,6 @@ class LawDisp(Frozen):
 
     @model_validator(mode="after")
     def _known(self) -> LawDisp:
-        from tracker.sim.registry import law_entry
-
         for name in self.values:
             law_entry(name)  # ValueError naming the known laws
         return self
