@@ -255,10 +255,15 @@ class Walker:
         self.used: set[str] = set()
         self.special = special or {}  # dotted key -> rows generator instead of recursing
 
+    # a list whose items repeat the top level's keys for one of them (a fleet's vehicle): an
+    # item's key means what the top-level key means, for that item
+    ITEMS_OF_TOP = ("vehicles[].",)
+
     def meaning(self, model, name: str, path: str, info) -> str:
         if info.description:
             return info.description
-        for key in (path, f"{model.__name__}.{name}"):  # this key, or this model's key anywhere
+        top = [path.removeprefix(p) for p in self.ITEMS_OF_TOP if path.startswith(p)]
+        for key in (path, f"{model.__name__}.{name}", *top):  # this key, this model's, the top's
             if key in self.meanings:
                 self.used.add(key)
                 return " ".join(str(self.meanings[key]).split())

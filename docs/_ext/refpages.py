@@ -59,6 +59,13 @@ def scenario_tables() -> tuple[Table, dict[str, Table], Table, list[str]]:
         table.rows.append(Row("tracker.law.kind", names, "`low2010`", "", "", meaning))
 
     walker.special["tracker.law"] = law_kind
+
+    def vehicle_law_kind(table: Table) -> None:  # a vehicle's law: the same forms as the top's
+        table.rows[-1].type = "as `tracker.law` (the law tables below)"
+        table.rows.append(Row("vehicles[].tracker.law.kind", "as `tracker.law.kind`", "", "", "",
+                              "the vehicle's law; its own keys as in the law tables"))  # fmt: skip
+
+    walker.special["vehicles[].tracker.law"] = vehicle_law_kind
     main = Table("scenario")
     walker.walk(Scenario, main)
     problems = _problems(main, walker, "scenario")

@@ -22,6 +22,15 @@ scenario:
   profile_check: >-
     refuse a profile made for another airframe (its record: name and XML hash); false flies it
     anyway, with a warning
+  vehicles: >-
+    a fleet: one entry per vehicle, flown in one process on one tick clock; each key not given
+    is the top level's (a vehicle's `initial` and `trajectory` are whole sections)
+  vehicles[].id: "the vehicle's name: its topics are `/<id>/...` and its rows are named by it"
+  coordination.kind: >-
+    `none`: every vehicle flies its reference on t; `virtual_time`: each on its own virtual
+    time gamma_i, a consensus over the network (the fleets guide)
+  coordination.graph: "who hears whom: `complete`, `ring`, `line`, or a list of undirected edges `[a, b]`"
+  coordination.delay_s: "how long a message travels (stamped when sent, used when it arrives)"
   kinematic: "inner loops of the kinematic aircraft, eqs. (3)-(4)"
   kinematic.airspeed_bw_hz: "bandwidth of the kinematic aircraft's airspeed loop"
   kinematic.heading_bw_hz: "bandwidth of the kinematic aircraft's heading loop"

@@ -83,6 +83,13 @@ def test_the_scenario_page_lists_every_key_the_loader_accepts(schema):
         k for name, keys in sections.items() if name.startswith("`") for k in keys
     }
     accepted = schema_keys(schema, schema["$defs"])
+    # a vehicle's law keys are the top level's (one law table for both)
+    vehicle_law = "vehicles[].tracker.law."
+    documented |= {
+        vehicle_law + k.removeprefix("tracker.law.")
+        for k in documented
+        if k.startswith("tracker.law.")
+    }
     assert documented == accepted, (
         f"undocumented: {sorted(accepted - documented)}; not keys: {sorted(documented - accepted)}"
     )
@@ -181,6 +188,7 @@ def test_every_shipped_scenario_uses_only_keys_of_the_schema(path, schema):
     accepted = schema_keys(schema, schema["$defs"])
     assert yaml_keys(raw) - accepted == set()
     assert set(schema["required"]) <= set(raw)
+    assert any(set(alt["required"]) <= set(raw) for alt in schema["anyOf"])  # or a fleet's
 
 
 def test_a_misspelt_key_is_outside_the_schema(schema):

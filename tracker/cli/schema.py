@@ -14,6 +14,7 @@ import json
 import sys
 
 DIALECT = "https://json-schema.org/draft/2020-12/schema"
+FLEET_FILLED = ("initial", "trajectory")  # a fleet's top level takes its first vehicle's
 
 
 def _law_schema(defs: dict) -> dict:
@@ -53,6 +54,11 @@ def scenario_json_schema() -> dict:
     defs["LawSpec"] = _law_schema(defs)
     defs["TrackerSpec"]["properties"]["law"] = {"$ref": "#/$defs/LawSpec"}
     defs.pop("Frozen", None)  # only the untyped params of LawSpec pointed at it
+    # a fleet may leave initial and trajectory to its vehicles (fleet_sections.fill_top_level)
+    per_vehicle = [k for k in FLEET_FILLED if k in schema.get("required", [])]
+    schema["required"] = [k for k in schema.get("required", []) if k not in per_vehicle]
+    if per_vehicle:
+        schema["anyOf"] = [{"required": per_vehicle}, {"required": ["vehicles"]}]
     return {"$schema": DIALECT, **schema, "title": "uavtrack-sim scenario"}
 
 

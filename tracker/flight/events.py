@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from tracker.log.path_record import path_metadata, scene_update
+from tracker.log.path_record import path_metadata
 from tracker.log.writer import McapLogger
 from tracker.messages import ReferencePose
 from tracker.sim.build import Built
@@ -28,8 +28,7 @@ def log_setup(mcap: McapLogger, scn: Scenario, b: Built) -> None:
         m = b.mission
         x, y = m.polyline(m.drawn_to_m(scn.duration_s))
         labels = m.mark_points()
-        scene = scene_update(x, y, -scn.altitude_m, labels)
-        mcap.reference_path(scene, path_metadata(m.kind, x, y, labels))
+        mcap.reference_path(path_metadata(m.kind, x, y, labels), -scn.altitude_m)
     d = b.design
     for v in design_warnings(d):
         mcap.event(0.0, "warning", v)

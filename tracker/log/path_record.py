@@ -14,15 +14,16 @@ from __future__ import annotations
 
 import json
 
-from foxglove_schemas_protobuf.LinePrimitive_pb2 import LinePrimitive
-from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
-
 PATH_COLOR = (0.55, 0.55, 0.55, 1.0)
 LABEL_COLOR = (1.0, 1.0, 1.0, 1.0)
 
 
 def scene_update(x_m, y_m, z_m: float, labels: list[tuple[str, float, float]]) -> bytes:
-    """The serialised SceneUpdate of the planned path (module docstring)."""
+    """The serialised SceneUpdate of the planned path (module docstring): built in the writer
+    process (``tracker.log.sink``, from a PATH frame), so the flight never imports protobuf."""
+    from foxglove_schemas_protobuf.LinePrimitive_pb2 import LinePrimitive
+    from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
+
     msg = SceneUpdate()
     e = msg.entities.add(frame_id="ned", id="reference_path")
     line = e.lines.add(type=LinePrimitive.LINE_STRIP, thickness=2.0, scale_invariant=True)
@@ -45,6 +46,14 @@ def path_metadata(kind: str, x_m, y_m, labels: list[tuple[str, float, float]]) -
         "y_m": json.dumps([round(float(v), 3) for v in y_m]),
         "labels": json.dumps([[t, round(x, 3), round(y, 3)] for t, x, y in labels]),
     }
+
+
+def scene_of_frame(payload: bytes) -> bytes:
+    """A PATH frame's payload (``{"meta": path_metadata(...), "z_m": z}`` as JSON) as the
+    SceneUpdate ``scene_update`` makes of it."""
+    d = json.loads(payload)
+    x, y, labels = read_reference_path(d["meta"])
+    return scene_update(x, y, float(d["z_m"]), labels)
 
 
 def read_reference_path(meta: dict[str, str] | None):

@@ -20,6 +20,8 @@ index is the position in ``TOPICS``. Kinds (payload doubles are little-endian fl
              one quaternion for the two messages)
   EVENT      a JSON object {"level": one of LEVELS, "message": str, "name": str}: a foxglove.Log
              stamped with the frame's time
+  PATH       a JSON object {"meta": the reference_path record, "z_m": z}: the planned path as
+             a foxglove.SceneUpdate (``tracker.log.path_record``)
 Usage: ``python -m tracker.log.sink OUT.mcap [ID,...]`` (a fleet's vehicle ids): writes READY
 on stdout once set up, exits 0 once the file is finalised, or EXIT_UNWRITTEN (the reason on
 stdout, no traceback) if the file system refused it. The topic index of a frame is the position
@@ -38,12 +40,13 @@ from collections.abc import Callable
 from typing import BinaryIO
 
 from tracker.angles import quat_from_euler
+from tracker.log.path_record import scene_of_frame
 from tracker.log.wire import PoseEncoder, TransformEncoder, doubles_encoder
 from tracker.peak_rss import report_at_exit
 
 FRAME = struct.Struct("<BHQI")
 KIND_PROTOBUF, KIND_DOUBLES, KIND_POSE, KIND_TRANSFORM, KIND_METADATA, KIND_POSE_TF = range(6)
-KIND_EVENT = 6
+KIND_EVENT, KIND_PATH = 6, 7
 POSE_DOUBLES = 6  # x, y, z, phi, theta, psi: the payload of POSE and TRANSFORM frames
 _POSE = struct.Struct(f"<{POSE_DOUBLES}d")
 READY = b"R"
@@ -157,6 +160,8 @@ class _Encoders:
             return enc(unpack(payload))
         if kind == KIND_PROTOBUF:
             return payload
+        if kind == KIND_PATH:
+            return scene_of_frame(payload)
         if kind == KIND_EVENT:
             event = json.loads(payload)
             level, message, name = self._levels[event["level"]], event["message"], event["name"]

@@ -34,6 +34,7 @@ from tracker.log.sink import (
     KIND_DOUBLES,
     KIND_EVENT,
     KIND_METADATA,
+    KIND_PATH,
     KIND_POSE,
     KIND_POSE_TF,
     KIND_PROTOBUF,
@@ -223,10 +224,12 @@ class McapLogger(Observer):
         payload = json.dumps({"name": name, "data": data}).encode()
         self._buf += frame(KIND_METADATA, 0, 0, payload)
 
-    def reference_path(self, scene: bytes, meta: dict[str, str]) -> None:
-        """The planned path, once (``tracker.log.path_record``)."""
+    def reference_path(self, meta: dict[str, str], z_m: float) -> None:
+        """The planned path, once (``tracker.log.path_record``): the metadata record, and its
+        SceneUpdate made by the writer process from a PATH frame."""
         self.metadata("reference_path", meta)
-        self._put(frame(KIND_PROTOBUF, self._i_path, 0, scene))
+        payload = json.dumps({"meta": meta, "z_m": z_m}).encode()
+        self._put(frame(KIND_PATH, self._i_path, 0, payload))
 
     def event(self, t_s: float, level: str, message: str, name: str = "uavtrack") -> None:
         if level not in LEVELS:

@@ -14,14 +14,9 @@ from typing import Literal
 from pydantic import BaseModel, Field, field_validator, model_serializer
 
 from tracker.config import Frozen
+from tracker.sim.mission_spec import TrajectorySpec
 from tracker.sim.nav_sections import NavigationSpec
-from tracker.sim.sections import (
-    ALTITUDE_MAX_M,
-    MAX_RATE_HZ,
-    InitialSpec,
-    TrackerSpec,
-    TrajectorySpec,
-)
+from tracker.sim.sections import ALTITUDE_MAX_M, MAX_RATE_HZ, InitialSpec, TrackerSpec
 
 MAX_VEHICLES = 64  # one JSBSim each, in one process: 64 x 600 s is ~1 min of CPU time
 MAX_DELAY_S = 60.0  # a minute-old coordination message is a broken link
