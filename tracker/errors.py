@@ -36,13 +36,16 @@ class FlightError(TrackerError):
     its files were not all written. ``flight`` is what it recorded up to there (a
     ``tracker.Flight``: its summary and every topic of its log), ``status`` how it ended."""
 
-    def __init__(self, message: str, flight=None, status: str = "error"):
+    def __init__(self, message: str, flight=None, status: str = "error", exit_code=None):
         super().__init__(message)
         self.flight = flight
         self.status = status
+        self._exit_code = exit_code  # the flight's own (128 + N for the signal that ended it)
 
     @property
-    def exit_status(self) -> ExitStatus:
+    def exit_status(self) -> int:
+        if self._exit_code is not None:
+            return self._exit_code
         return ExitStatus.INTERRUPTED if self.status == "interrupted" else ExitStatus.FAILED
 
 

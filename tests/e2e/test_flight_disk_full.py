@@ -63,7 +63,11 @@ def _fly_on_tmpfs(tmp_path, size: str, *extra: str) -> tuple[subprocess.Complete
 @pytest.mark.parametrize("quiet", [True, False], ids=["quiet", "loud"])
 def test_a_full_disk_is_one_line_exit_1_and_no_empty_file(tmp_path, size, quiet):
     p, files = _fly_on_tmpfs(tmp_path, size, *(("--quiet",) if quiet else ()))
-    lines = [x for x in p.stderr.splitlines() if x.strip() and not x.startswith("FILE ")]
+    lines = [  # the design's warnings come before the flight, on lines of their own
+        x
+        for x in p.stderr.splitlines()
+        if x.strip() and not x.startswith(("FILE ", "uavtrack-sim: warning: "))
+    ]
     assert p.returncode == 1, p.stderr
     assert "Traceback" not in p.stderr and len(lines) == 1, p.stderr
     assert lines[0].startswith("uavtrack-sim: error: ") and "not written" in lines[0]

@@ -64,7 +64,12 @@ def test_a_cut_log_recovered_is_read_whole_and_holds_the_messages_before_the_cut
     original, got = _messages(run_log), _messages(fixed)
     readable = sum(1 for _ in LogScan(cut).messages())
     assert len(got) == readable and 0 < len(got) < len(original)
-    assert got == original[: len(got)]
+    # each topic's messages are the first ones of the original's, in order (messages of one
+    # log time on several topics may come in another order across the copy's chunks)
+    for topic in {t for t, _, _ in got}:
+        mine = [m for m in got if m[0] == topic]
+        assert mine == [m for m in original if m[0] == topic][: len(mine)], topic
+    assert [t for _, t, _ in got] == sorted(t for _, t, _ in got)
     assert f"with {len(got)} messages" in res.out and "was cut" in res.out
     with open(run_log, "rb") as a, open(fixed, "rb") as b:
         ra, rb = make_reader(a), make_reader(b)

@@ -241,9 +241,8 @@ def fly(
     if res.status != "completed" or res.unwritten:
         lost = f"; not written: {', '.join(res.unwritten)}" if res.unwritten else ""
         why = res.summary.reason or f"the flight {res.status}"
-        raise FlightError(
-            f"{why}{lost}", flight, res.status if res.status != "completed" else "error"
-        )
+        status = res.status if res.status != "completed" else "error"
+        raise FlightError(f"{why}{lost}", flight, status, res.exit_code or None)
     return flight
 
 

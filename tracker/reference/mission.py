@@ -26,7 +26,7 @@ from tracker.reference.timing import SegmentTiming, SpeedProfile
 
 CLOSE_M = 1e-6  # a circuit closes when its end is this near its start (and on its course)
 CLOSE_RAD = 1e-9
-MAX_DRAWN = 20_000  # points of the drawn path (log, replay)
+MAX_DRAWN = 2_000  # points of the drawn path (log, replay): ~60 kB written at t = 0
 MARGIN_S = 120.0  # the path is drawn this far beyond the flight (look-ahead at the end)
 
 
@@ -90,9 +90,11 @@ class Mission:
 
     def polyline(self, s_end_m: float, step_m: float = 5.0, turn_rad: float = 0.02):
         """(x, y) points of the path from s = 0 to ``s_end_m`` for drawing: every ``step_m``
-        and at most ``turn_rad`` of turn apart, at most MAX_DRAWN points."""
+        and at most ``turn_rad`` of turn apart, at most MAX_DRAWN points: a longer path is
+        drawn only that far (the laps of a long flight on one circle are one drawing)."""
         k = float(np.abs(self.geometry.kappa_1pm).max())
         step = min(step_m, turn_rad / k) if k > 0 else step_m
+        s_end_m = min(s_end_m, (MAX_DRAWN - 1) * step) if k > 0 else s_end_m
         n = min(MAX_DRAWN - 1, max(1, math.ceil(s_end_m / step)))
         x, y, _ = self.geometry.poses_at(np.linspace(0.0, s_end_m, n + 1))
         return x, y
