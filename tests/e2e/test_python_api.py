@@ -54,7 +54,7 @@ def test_the_snippet_of_the_api_runs_as_written(in_a_project):
     assert mine.name == "mine" and mine.aircraft == "kinematic"
     flight = tracker.fly(scn, seed=3)
     assert not list(in_a_project.glob("runs"))  # in memory: no file written
-    assert flight.tracking in ("converged", "not_converged", "lost")
+    assert flight.tracking in ("converged", "late", "not_converged", "lost")
     assert flight.summary.law["name"] == "npfg" and flight.summary.seed == 3
     assert flight.topics == (
         "/tracker",
@@ -64,6 +64,7 @@ def test_the_snippet_of_the_api_runs_as_written(in_a_project):
         "/tf",
         "/events",
         "/navigation",
+        "/reference/path",
     )
     state = flight.topic("/aircraft/state")
     assert next(iter(state)) == "t_s" and np.all(np.diff(state["t_s"]) > 0)
@@ -103,8 +104,8 @@ def test_every_topic_in_memory_equals_the_log_read_back_and_replays_reader(flown
 
     memory, written, out = flown
     back = tracker.read_log(out)
-    replayed = replay.read_log(out / "run.mcap")  # what `uavtrack-sim replay` reads
-    assert len(memory.topics) == 7 and memory.topics == back.topics == tuple(replayed.topics)
+    (replayed,) = replay.read_logs(out / "run.mcap")  # what `uavtrack-sim replay` reads
+    assert len(memory.topics) == 8 and memory.topics == back.topics == tuple(replayed.topics)
     for t in memory.topics:
         a, b, r = memory.topic(t), back.topic(t), replayed.topics[t]
         assert list(a) == list(b) == list(r) and next(iter(a)) == "t_s", t
