@@ -78,7 +78,7 @@ def add_design_map(sub: argparse._SubParsersAction) -> None:
             "and write map.json and map.png with the measured and linear boundaries.",
         )
     )
-    p.add_argument("scenario", help="the scenario YAML file whose design is mapped")
+    p.add_argument("scenario", help="the scenario YAML file whose design is mapped (required)")
     p.add_argument(
         "--kx-factors",
         default="0.2:4:12",
@@ -98,9 +98,9 @@ def add_design_map(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--runs-per-cell", type=int, default=2, help="runs (noise seeds) per cell (default 2)"
     )
-    p.add_argument("--seed", type=int, help="root seed (default: the scenario's)")
+    p.add_argument("--seed", type=int, help="root seed of the noise (default: the scenario's)")
     add_workers_arguments(p)
     p.add_argument("--out", help="folder (default: runs/design_map_<scenario>)")
     add_set_argument(p)
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--quiet", action="store_true", help="no progress bar (default: shown)")
     p.set_defaults(func=_cmd_design_map)

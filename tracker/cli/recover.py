@@ -60,7 +60,9 @@ def add_recover(sub: argparse._SubParsersAction) -> None:
         "recover",
         help="rewrite a cut run.mcap (its writer killed) as a finalised file any MCAP reader takes",
     )
-    p.add_argument("log", help="the cut or damaged MCAP file")
-    p.add_argument("-o", "--output", required=True, help="the finalised copy to write")
-    p.add_argument("--force", action="store_true", help="replace the -o file if it exists")
+    p.add_argument("log", help="the cut or damaged MCAP file (required)")
+    p.add_argument("-o", "--output", required=True, help="the finalised copy to write (required)")
+    p.add_argument(
+        "--force", action="store_true", help="replace the -o file if it exists (default: refuse)"
+    )
     p.set_defaults(func=_cmd_recover)
