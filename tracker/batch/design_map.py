@@ -128,14 +128,14 @@ def limit_cycle_features(scn, res) -> dict:
     from tracker.sim.limit_cycle import classify
 
     c = res.samples
-    m = scn.metrics
+    r_c, r_l = scn.verdict_radii_m  # the scenario's radii, as its verdict's
     b = classify(
         c["t_s"],
         c["x_e_true_m"],
         c["y_e_true_m"],
         scn.t_settle_s,
-        m.converge_radius_m,
-        m.lost_radius_m,
+        r_c,
+        r_l,
         res.summary.status == "completed",
     )
     return {"behaviour": b.as_dict()}
