@@ -48,6 +48,7 @@ def test_wheel_installs_and_flies_without_the_source_tree(tmp_path):
         "aircraft/engine/aerosonde_prop.xml",
         "aircraft/models/aerosonde/aerosonde.xml",
         "aircraft/models/aerosonde/autopilot.yaml",
+        "aircraft/models/aerosonde/design_map.json",  # its measured design map (design-map)
         compiled,
         compiled_loops,
         "aircraft/models/aerosonde_elevon/aerosonde_elevon.xml",

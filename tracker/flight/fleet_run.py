@@ -151,14 +151,16 @@ def _vehicles(fleet: Fleet, obs: _Observed) -> tuple[list[VehicleSummary], list[
     for i, v in enumerate(fleet.vehicles):
         cols, vs, b = obs.rec[i].arrays(), v.scenario, v.built
         a = None
+        r_c, r_l = vs.verdict_radii_m
         if obs.rec[i].n:
             a = analyse(
                 cols,
                 vs.t_settle_s,
-                converge_radius_m=vs.metrics.converge_radius_m,
-                lost_radius_m=vs.metrics.lost_radius_m,
+                converge_radius_m=r_c,
+                lost_radius_m=r_l,
                 bank=obs.bank[i].arrays() if obs.bank[i] else None,
                 bank_limit_rad=b.bank_limit_rad,
+                mission=b.mission,
             )
             if obs.views:
                 log_analysis(obs.views[i], a, float(cols["t_s"][-1]), saturation_names(b))
@@ -166,7 +168,7 @@ def _vehicles(fleet: Fleet, obs: _Observed) -> tuple[list[VehicleSummary], list[
             obs.views[i].event(v.end_t_s or 0.0, "error", f"{v.status}: {v.reason}")
         arrival = None
         if obs.rec[i].n > 1:
-            window = vs.metrics.lost_radius_m
+            window = r_l
             arrival = arrival_time_s(cols["t_s"], cols["x_m"], cols["y_m"], v.reference.end, window)
         d = b.design
         out.append(

@@ -44,6 +44,14 @@ class VehicleLog(McapLogger):
         self._ref_z_m = -ref_altitude_m
         self._parent, self.id = parent, vid
 
+    @property
+    def messages(self) -> int:  # the fleet's one count (a pose frame counts its /tf here)
+        return self._parent.messages
+
+    @messages.setter
+    def messages(self, n: int) -> None:
+        self._parent.messages = n
+
     def _put(self, framed: bytes) -> None:
         self._parent._put(framed)
 
