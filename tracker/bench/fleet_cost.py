@@ -115,7 +115,8 @@ def add_arguments(p) -> None:
     p.add_argument(
         "--vehicles",
         type=bounded(int, 1, 64),
-        help="benchmark a fleet of N vehicles against one alone (tracker.bench.fleet_cost; default: none)",
+        help="benchmark a fleet of N vehicles against one alone (tracker.bench.fleet_cost; "
+        "default: none)",
     )
 
 

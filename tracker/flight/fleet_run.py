@@ -1,12 +1,13 @@
 """Fly a fleet scenario end to end: build every vehicle, fly them in lock-step, log one
 run.mcap, judge each vehicle as a flight and the fleet as a whole, write summary.json.
 
-Whatever ends the flight (completion, Ctrl-C, a crash, a log writer that dies) the MCAP is
-finalised up to that moment and summary.json says how it ended. A vehicle that diverges or
-crashes ends only its own flight (its status and reason in summary.json, an error on
-/events); the others fly on. Exit status: 0 when every vehicle flew to the end, 1 when one
-did not or the flight crashed, 130 interrupted. No fig5.png: the figure is one vehicle's.
-"""
+Whatever ends the flight (completion, Ctrl-C or SIGTERM, a crash, a dead log writer) the MCAP
+is finalised there and summary.json says how it ended. A vehicle that diverges or crashes ends
+only its own flight (status and reason in summary.json, an error on /events); the others fly
+on. Exit status: 0 when every vehicle flew to the end, 1 when one did not or the flight
+crashed, 128 + N on signal N. No fig5.png: the figure is one vehicle's.
+
+Over 300 lines: the fleet's set-up, flight, log and judgement in order, as run.py has them."""
 
 from __future__ import annotations
 
@@ -18,10 +19,11 @@ from pathlib import Path
 
 import numpy as np
 
+from tracker.flight import signals
 from tracker.flight.events import log_analysis, log_setup, saturation_names
 from tracker.flight.fleet_summary import FleetSummary, VehicleSummary
 from tracker.flight.outdir import check_out_dir, prepare_out_dir
-from tracker.flight.run import EXIT_FAILED, EXIT_INTERRUPTED, EXIT_OK, Progress, RunResult
+from tracker.flight.run import EXIT_FAILED, EXIT_OK, Progress, RunResult
 from tracker.log.fleet_log import FleetLogger
 from tracker.log.writer import LogWriterError
 from tracker.sim.fleet import COMPLETED, CoordinationSample, Fleet, build_fleet, fly_fleet
@@ -131,11 +133,11 @@ def _fly(fleet: Fleet, obs: _Observed, bar: Progress) -> tuple[str, int, str]:
         )
     except LogWriterError as exc:
         return "error", EXIT_FAILED, str(exc)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:  # Ctrl-C, SIGTERM or SIGHUP (tracker.flight.signals)
         for v in fleet.vehicles:
             if v.status == "flying":
                 v.status = "interrupted"
-        return "interrupted", EXIT_INTERRUPTED, "interrupted (Ctrl-C)"
+        return "interrupted", signals.exit_code(exc), f"interrupted ({signals.describe(exc)})"
     except Exception as exc:
         log.exception("fleet flight crashed")
         return "error", EXIT_FAILED, f"{type(exc).__name__}: {exc}"
@@ -256,15 +258,22 @@ def run_fleet(
     force: bool = False,
     keep_samples: bool = False,
 ) -> RunResult:
-    """Fly the fleet ``scn``; with ``out`` write run.mcap and summary.json there.
-    ``keep_samples``: ``RunResult.samples`` = {id: control-rate columns, "/coordination":
-    the coordination's columns}."""
+    """Fly the fleet ``scn``; with ``out`` write run.mcap and summary.json there (the folder
+    locked against another run meanwhile). ``keep_samples``: ``RunResult.samples`` = {id:
+    control-rate columns, "/coordination": the coordination's columns}."""
     wall0 = time.perf_counter()
     if out is not None:
         check_out_dir(out, force)
     fleet = build_fleet(scn)
-    if out is not None:
-        prepare_out_dir(out, force)
+    lock = prepare_out_dir(out, force) if out is not None else None  # held while it writes
+    try:
+        return _run(scn, fleet, out, progress, keep_samples, wall0)
+    finally:
+        if lock is not None:
+            lock.release()
+
+
+def _run(scn, fleet: Fleet, out: Path | None, progress, keep_samples, wall0) -> RunResult:
     obs = _observe(fleet, out)
     setup_s = time.perf_counter() - wall0
     bar = Progress(scn.duration_s, progress)

@@ -157,8 +157,7 @@ def design_gains(
     reference's worst cases (default: V_r = ``v_r_mps`` at ``omega_r_max_radps``); the bank is
     checked with a ``bank_limit_rad``, the airspeeds with an ``envelope_mps`` (v_min, v_max).
     ``ends``: (V, B_v, B_psi [Hz]) at each end of the airspeeds flown (a gain at or above its
-    bound there is a violation); ``notes``: the caller's findings; ``gust_sigma_mps``: the
-    gusts' horizontal sigma, for the ``marginal`` warnings."""
+    bound there a violation); ``notes``: the caller's; ``gust_sigma_mps``: for ``marginal``."""
     _check_inputs(
         airspeed_bw_hz, heading_bw_hz, v_r_mps, separation, sampling_factor, fraction, wind_mps
     )

@@ -224,17 +224,7 @@ def read_log(source: Path | bytes, label: str | None = None, vehicle: str | None
         topic.add(log_time, msg)
         if cls is Log:
             events.append((log_time / 1e9, LEVELS.get(msg.level, "INFO"), msg.message))
-    skipped = list(scan.problems)
-    if undecodable:
-        skipped.append(f"{undecodable} messages that did not decode")
-    if scan.orphans:
-        skipped.append(f"{scan.orphans} messages of a channel whose record was lost")
-    if "/tracker" not in topics or not topics["/tracker"].rows:
-        if skipped:
-            raise UserError(
-                f"{path}: nothing to replay, no whole /tracker message ({'; '.join(skipped)})"
-            )
-        raise UserError(f"{path}: not a uavtrack log (no /tracker messages)")
+    skipped = _skipped(path, scan, undecodable, topics)
     for name in ("/aircraft/state",):  # the replay's two sources exist, if empty
         topics.setdefault(name, _Topic(classes[name]))
     order = {_own_topic(c.topic, vehicle): c.id for c in scan.channels.values()}
@@ -249,6 +239,22 @@ def read_log(source: Path | bytes, label: str | None = None, vehicle: str | None
         truncated=scan.cut,
         skipped=skipped,
     )
+
+
+def _skipped(path: Path, scan: LogScan, undecodable: int, topics: dict) -> list[str]:
+    """What the read left out, one phrase each; UserError when no /tracker message is left."""
+    skipped = list(scan.problems)
+    if undecodable:
+        skipped.append(f"{undecodable} messages that did not decode")
+    if scan.orphans:
+        skipped.append(f"{scan.orphans} messages of a channel whose record was lost")
+    if "/tracker" not in topics or not topics["/tracker"].rows:
+        if skipped:
+            raise UserError(
+                f"{path}: nothing to replay, no whole /tracker message ({'; '.join(skipped)})"
+            )
+        raise UserError(f"{path}: not a uavtrack log (no /tracker messages)")
+    return skipped
 
 
 def _check_schema(path: Path, scan: LogScan, channel, cls) -> type:

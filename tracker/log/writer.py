@@ -12,6 +12,9 @@ Topics (log_time = sim time in ns from 0):
 Metadata "scenario": the resolved scenario YAML and the seed.
 Frames: "ned" is x north, y east, z down in metres from the scenario origin (the paper's
 eqs. 1-2 plus down); "world" is ENU (z up) for viewers.
+
+Over 300 lines: one observer whose hot path (a frame per message, packed in one call) stays
+in one class with the writer process it feeds.
 """
 
 from __future__ import annotations
