@@ -54,6 +54,7 @@ def test_wheel_installs_and_flies_without_the_source_tree(tmp_path):
         "aircraft/models/aerosonde_elevon/aerosonde_elevon.xml",
         "aircraft/models/aerosonde_elevon/autopilot.yaml",
         "aircraft/models/J3Cub/autopilot.yaml",  # bundled JSBSim airframes: their profiles
+        "aircraft/models/J3Cub/design_map.json",
         "aircraft/models/c172x/autopilot.yaml",
         "aircraft/models/c172x/own_autopilot.yaml",
         "tracker/py.typed",  # the package ships its annotations (PEP 561)
