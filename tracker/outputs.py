@@ -59,3 +59,19 @@ def make_out_dir(path: Path, flag: str = "--out") -> Path:
     except OSError as exc:
         raise UserError(f"{flag} {path}: cannot create ({exc.strerror})") from None
     return path
+
+
+def write_json_whole(path: Path, data) -> None:
+    """``data`` as JSON at ``path``, whole or not at all: written to a temporary name beside
+    it, then renamed (a full disk leaves no empty or half file)."""
+    import contextlib
+    import json
+
+    tmp = path.with_name(f".{path.name}.tmp")
+    try:
+        tmp.write_text(json.dumps(data, indent=2, default=float))
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            tmp.unlink(missing_ok=True)
+        raise

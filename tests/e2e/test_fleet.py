@@ -168,5 +168,5 @@ def test_given_a_vehicle_whose_profile_cannot_load_when_loaded_then_one_line_nam
     raw["vehicles"][1]["profile"] = str(tmp_path / "missing.yaml")
     p = tmp_path / "f.yaml"
     p.write_text(json.dumps(raw))
-    with pytest.raises(ScenarioError, match=r"uav2: profile: "):
+    with pytest.raises(ScenarioError, match=r"vehicles.1 \(uav2\): profile: "):
         load_scenario(p)

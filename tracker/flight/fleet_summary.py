@@ -3,12 +3,10 @@ what a single flight's summary says (``tracker.flight.summary``)."""
 
 from __future__ import annotations
 
-import contextlib
-import json
-import os
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from tracker.outputs import write_json_whole
 from tracker.sim.fleet_metrics import FleetMetrics
 
 
@@ -109,14 +107,7 @@ class FleetSummary:
 
     def write(self, path: Path) -> None:
         """Whole or not at all (a temporary name, then renamed), as a flight's summary."""
-        tmp = path.with_name(f".{path.name}.tmp")
-        try:
-            tmp.write_text(json.dumps(self.to_dict(), indent=2, default=float))
-            os.replace(tmp, path)
-        except BaseException:
-            with contextlib.suppress(OSError):
-                tmp.unlink(missing_ok=True)
-            raise
+        write_json_whole(path, self.to_dict())
 
     def rows(self) -> list[tuple[str, ...]]:
         """The table printed after a fleet flight: one row per vehicle."""

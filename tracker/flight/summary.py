@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import contextlib
-import json
-import os
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
+from tracker.outputs import write_json_whole
 from tracker.sim.metrics import Analysis, Metrics
 
 
@@ -75,11 +73,4 @@ class RunSummary:
     def write(self, path: Path) -> None:
         """Whole or not at all: written to a temporary name beside ``path``, then renamed (a
         full disk leaves no empty or half summary.json)."""
-        tmp = path.with_name(f".{path.name}.tmp")
-        try:
-            tmp.write_text(json.dumps(self.to_dict(), indent=2, default=float))
-            os.replace(tmp, path)
-        except BaseException:
-            with contextlib.suppress(OSError):
-                tmp.unlink(missing_ok=True)
-            raise
+        write_json_whole(path, self.to_dict())

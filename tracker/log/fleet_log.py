@@ -14,7 +14,7 @@ import numpy as np
 
 from tracker.log.reader import columns
 from tracker.log.schema import COORDINATION_FIELDS
-from tracker.log.sink import KIND_DOUBLES, VEHICLE_TOPICS, topics_for
+from tracker.log.sink import KIND_DOUBLES, VEHICLE_TOPICS, topic_classes
 from tracker.log.writer import McapLogger, _doubles_frame
 from tracker.units import NS_PER_S
 
@@ -109,6 +109,6 @@ def vehicle_topic(log: Path, vid: str, topic: str, fields=None) -> dict[str, np.
     if topic not in VEHICLE_TOPICS:
         raise ValueError(f"{topic!r} is not a vehicle's topic (one of {VEHICLE_TOPICS})")
     name = f"/{vid}{topic}"
-    cls = topics_for((vid,))[name]
+    cls = topic_classes((name,))[name]
     names = fields or [f.name for f in cls.DESCRIPTOR.fields]
     return columns(Path(log), name, names)
