@@ -215,7 +215,8 @@ def fly(
     Raises ``ScenarioError``/``UserError`` for bad input (nothing flown), ``FlightError``
     (its ``flight`` holds what was recorded) when the flight diverged, crashed, was
     interrupted or its files were not all written. A completed flight that lost its track
-    returns normally: ``flight.tracking`` says so."""
+    returns normally: ``flight.tracking`` says so. A fleet (``vehicles:``) gives a
+    ``tracker.api.fleet.FleetFlight`` (``flight.vehicles["uav1"].topic(...)``)."""
     pairs = list(overrides.items() if isinstance(overrides, Mapping) else overrides or ())
     if seed is not None:
         pairs.append(("seed", seed))
@@ -223,6 +224,10 @@ def fly(
     where = Path(out) if out is not None else None
     if where is not None and not str(out).strip():
         raise UserError("out: an empty path (give a folder, or None to fly in memory)")
+    if scenario.vehicles is not None:  # a fleet: a FleetFlight (tracker.api.fleet)
+        from tracker.api.fleet import fly_fleet
+
+        return fly_fleet(scenario, where, progress, force)
     try:
         res = run_scenario(
             scenario,
@@ -270,7 +275,6 @@ def read_log(path: str | Path) -> Flight:
     mcap = path / LOG_FILE if path.is_dir() else path
     if not mcap.exists():
         raise UserError(f"{path}: no {LOG_FILE} there (a folder of `uavtrack-sim run`?)")
-    log = _read_mcap(mcap)
     summary = None
     sj = mcap.parent / SUMMARY_FILE
     if sj.is_file():
@@ -278,5 +282,10 @@ def read_log(path: str | Path) -> Flight:
             d = json.loads(sj.read_text())
         except (OSError, ValueError) as exc:
             raise UserError(f"{sj}: not readable JSON ({exc})") from None
+        if "vehicles" in d:  # a fleet's folder: a FleetFlight (tracker.api.fleet)
+            from tracker.api.fleet import read_fleet
+
+            return read_fleet(mcap.parent, d)
         summary = Summary.from_dict(d, str(sj))
+    log = _read_mcap(mcap)
     return Flight(summary, log, mcap.parent)
