@@ -24,7 +24,7 @@ def flown(tmp_path_factory):
 def test_each_vehicle_has_its_own_topics_named_as_a_single_flight(flown):
     flight, _ = flown
     assert set(flight.vehicles) == {r["id"] for r in flight.summary["vehicles"]}
-    for vid, v in flight.vehicles.items():
+    for v in flight.vehicles.values():
         st = v.topic("/aircraft/state")
         assert next(iter(st)) == "t_s" and st["t_s"].size > 0
         assert "/tracker" in v.topics and v.metrics["rms_pos_err_m"] >= 0
