@@ -7,7 +7,7 @@ import json
 import math
 
 from aircraft import DEFAULT_AIRCRAFT
-from tracker.cli.args import AIRSPEED, ALTITUDE, finite, within
+from tracker.cli.args import AIRSPEED, ALTITUDE, add_trim_point_arguments, finite, within
 from tracker.errors import UserError
 
 
@@ -150,16 +150,6 @@ def _cmd_modes(args: argparse.Namespace) -> int:
 
 def add_modes(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("modes", help="linearise at trim and list the classic modes")
-    p.add_argument(
-        "--aircraft",
-        default=DEFAULT_AIRCRAFT,
-        help=f"ours, a bundled JSBSim name, or an .xml path (default: {DEFAULT_AIRCRAFT})",
-    )
-    p.add_argument(
-        "--airspeed-mps", type=AIRSPEED, default=25.0, help="trim airspeed, m/s (default: 25)"
-    )
-    p.add_argument(
-        "--altitude-m", type=ALTITUDE, default=300.0, help="trim altitude, m (default: 300)"
-    )
+    add_trim_point_arguments(p)
     p.add_argument("--json", action="store_true", help="print a JSON object (default: a table)")
     p.set_defaults(func=_cmd_modes)

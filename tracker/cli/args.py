@@ -220,3 +220,21 @@ AIRSPEED = scenario_key("trajectory.segments.v_r_mps")  # subsonic
 ALTITUDE = scenario_key("altitude_m")  # the band the airframes trim in
 BANDWIDTH = scenario_key("kinematic.airspeed_bw_hz")  # an inner loop, not a servo
 RATE = scenario_key("tracker.fc_hz")  # every rate of a scenario has sim_hz's limit
+
+
+def add_trim_point_arguments(p: argparse.ArgumentParser) -> None:
+    """``--aircraft``, ``--airspeed-mps`` and ``--altitude-m``: the trim point a command works
+    at (``modes``, ``identify``)."""
+    from aircraft import DEFAULT_AIRCRAFT
+
+    p.add_argument(
+        "--aircraft",
+        default=DEFAULT_AIRCRAFT,
+        help=f"ours, a bundled JSBSim name, or an .xml path (default: {DEFAULT_AIRCRAFT})",
+    )
+    p.add_argument(
+        "--airspeed-mps", type=AIRSPEED, default=25.0, help="trim airspeed, m/s (default: 25)"
+    )
+    p.add_argument(
+        "--altitude-m", type=ALTITUDE, default=300.0, help="trim altitude, m (default: 300)"
+    )

@@ -8,8 +8,7 @@ import json
 import sys
 from pathlib import Path
 
-from aircraft import DEFAULT_AIRCRAFT
-from tracker.cli.args import AIRSPEED, ALTITUDE
+from tracker.cli.args import add_trim_point_arguments
 from tracker.errors import UserError
 from tracker.outputs import check_out_file
 from tracker.units import HZ_TO_RADPS
@@ -99,17 +98,7 @@ def _cmd_identify(args: argparse.Namespace) -> int:
 
 def add_identify(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("identify", help="identify the autopilot bandwidths from time responses")
-    p.add_argument(
-        "--aircraft",
-        default=DEFAULT_AIRCRAFT,
-        help=f"ours, a bundled JSBSim name, or an .xml path (default: {DEFAULT_AIRCRAFT})",
-    )
-    p.add_argument(
-        "--airspeed-mps", type=AIRSPEED, default=25.0, help="trim airspeed, m/s (default: 25)"
-    )
-    p.add_argument(
-        "--altitude-m", type=ALTITUDE, default=300.0, help="trim altitude, m (default: 300)"
-    )
+    add_trim_point_arguments(p)
     p.add_argument(
         "--plot", metavar="PNG", help="write the Bode and step figure here (default: none)"
     )
