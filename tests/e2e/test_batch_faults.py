@@ -217,7 +217,7 @@ def test_a_sigkilled_batch_leaves_no_process_behind_and_resumes(tmp_path):
 
 
 def test_ctrl_c_stops_the_workers_and_the_resume_completes(tmp_path):
-    scn = write(tmp_path, kin(400, 2))
+    scn = write(tmp_path, kin(2400, 2))  # long enough to be flying still on a quiet machine
     out = tmp_path / "out"
     batch = start("batch", scn, "--jobs", "2", "--out", out, "--quiet", "--logs", "all")
     wait_for(lambda: sink_of(batch.pid, 0) and sink_of(batch.pid, 1), proc=batch)
