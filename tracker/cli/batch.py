@@ -5,24 +5,27 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from collections.abc import Callable
 from pathlib import Path
+from typing import TypeVar
 
 from tracker.cli.args import add_set_argument, parse_overrides
 from tracker.errors import ExitStatus
+
+T = TypeVar("T")
 
 
 def _cmd_batch(args: argparse.Namespace) -> int:
     import tracker.api as api
     from tracker.batch.cluster import check_tls
-    from tracker.batch.results import StorageError
     from tracker.batch.runner import check_jobs
 
     check_jobs(args.jobs)
     security = check_tls(args.scheduler, args.tls_ca_file, args.tls_cert, args.tls_key)
     overrides = parse_overrides(args.set)
     out = out_dir(args.out, "batch", args.scenario)
-    try:
-        b = api.batch(
+    b, stopped = resumable(
+        lambda: api.batch(
             args.scenario,
             out=out,
             runs=args.runs,
@@ -33,15 +36,12 @@ def _cmd_batch(args: argparse.Namespace) -> int:
             logs=args.logs,
             overrides=overrides,
             progress=not args.quiet,
-        )
-    except KeyboardInterrupt as exc:  # Ctrl-C, SIGTERM or SIGHUP: 128 + the signal
-        from tracker.flight.signals import exit_code
-
-        print(f"interrupted: the same command resumes the batch in {out}")
-        return exit_code(exc)
-    except StorageError as exc:
-        print(f"uavtrack-sim: error: {exc}", file=sys.stderr)
-        return ExitStatus.FAILED
+        ),
+        out,
+        "batch",
+    )
+    if stopped is not None:
+        return stopped
     res = b.counts
     verdicts = ", ".join(f"{k} {v}" for k, v in res["tracking"].items())
     infra = res["infrastructure"]
@@ -52,6 +52,23 @@ def _cmd_batch(args: argparse.Namespace) -> int:
         f"report: uavtrack-sim report {out}"
     )
     return ExitStatus.OK
+
+
+def resumable(work: Callable[[], T], out: Path, what: str) -> tuple[T | None, int | None]:
+    """``(work(), None)``, or ``(None, exit status)`` when it was stopped: Ctrl-C, SIGTERM or
+    SIGHUP (128 + the signal; the same command resumes ``what`` in ``out``) or a results file
+    that cannot be written (one line, exit 1). The batch, compare and design-map commands'."""
+    from tracker.batch.results import StorageError
+    from tracker.flight.signals import exit_code
+
+    try:
+        return work(), None
+    except KeyboardInterrupt as exc:
+        print(f"interrupted: the same command resumes the {what} in {out}")
+        return None, exit_code(exc)
+    except StorageError as exc:
+        print(f"uavtrack-sim: error: {exc}", file=sys.stderr)
+        return None, ExitStatus.FAILED
 
 
 def out_dir(given: str | None, kind: str, scenario: str) -> Path:

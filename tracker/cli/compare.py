@@ -4,24 +4,22 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 
 from tracker.cli.args import add_set_argument, parse_overrides
-from tracker.cli.batch import one_line_errors, out_dir
+from tracker.cli.batch import one_line_errors, out_dir, resumable
 from tracker.errors import ExitStatus
 
 
 def _cmd_compare(args: argparse.Namespace) -> int:
     import tracker.api as api
     from tracker.batch.compare import print_table
-    from tracker.batch.results import StorageError
     from tracker.batch.runner import check_jobs
 
     check_jobs(args.jobs)
     overrides = parse_overrides(args.set)
     out = out_dir(args.out, "compare", args.scenario)
-    try:
-        c = api.compare(
+    c, stopped = resumable(
+        lambda: api.compare(
             args.scenario,
             out=out,
             laws=args.laws.split(",") if args.laws else None,
@@ -30,15 +28,12 @@ def _cmd_compare(args: argparse.Namespace) -> int:
             jobs=args.jobs,
             overrides=overrides,
             progress=not (args.quiet or args.json),
-        )
-    except KeyboardInterrupt as exc:  # Ctrl-C, SIGTERM or SIGHUP: 128 + the signal
-        from tracker.flight.signals import exit_code
-
-        print(f"interrupted: the same command resumes the comparison in {out}")
-        return exit_code(exc)
-    except StorageError as exc:
-        print(f"uavtrack-sim: error: {exc}", file=sys.stderr)
-        return ExitStatus.FAILED
+        ),
+        out,
+        "comparison",
+    )
+    if stopped is not None:
+        return stopped
     if args.json:
         print(json.dumps(c.table, indent=2))
     else:

@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 from pathlib import Path
 
-from tracker.cli.args import add_set_argument
-from tracker.cli.batch import add_workers_arguments, one_line_errors, out_dir
+from tracker.cli.args import add_set_argument, parse_overrides
+from tracker.cli.batch import add_workers_arguments, one_line_errors, out_dir, resumable
 from tracker.errors import ExitStatus
 
 
@@ -16,25 +15,20 @@ def _cmd_design_map(args: argparse.Namespace) -> int:
     from tracker.batch.cluster import check_tls, connect, quiet_logs
     from tracker.batch.design_map import parse_grid
     from tracker.batch.design_map_run import run_design_map, summary_lines
-    from tracker.batch.results import StorageError
     from tracker.batch.runner import check_jobs
-    from tracker.errors import UserError
-    from tracker.sim.scenario import ScenarioError, parse_overrides
 
     check_jobs(args.jobs)
     kx = parse_grid(args.kx_factors, "--kx-factors")
     ky = parse_grid(args.ky_factors, "--ky-factors")
     fc = None if args.fc_hz == "none" else parse_grid(args.fc_hz, "--fc-hz")
     security = check_tls(args.scheduler, args.tls_ca_file, args.tls_cert, args.tls_key)
-    try:
-        overrides = parse_overrides(args.set)
-    except ScenarioError as exc:
-        raise UserError(str(exc)) from None
+    overrides = parse_overrides(args.set)
     out = out_dir(args.out, "design_map", args.scenario)
     client = connect(args.scheduler, security) if args.scheduler else None
-    try:
+
+    def work():
         with quiet_logs():
-            m, counts, js, png = run_design_map(
+            return run_design_map(
                 Path(args.scenario),
                 out,
                 kx,
@@ -47,17 +41,15 @@ def _cmd_design_map(args: argparse.Namespace) -> int:
                 overrides=overrides,
                 progress=not args.quiet,
             )
-    except KeyboardInterrupt as exc:  # Ctrl-C, SIGTERM or SIGHUP: 128 + the signal
-        from tracker.flight.signals import exit_code
 
-        print(f"interrupted: the same command resumes the map in {out}")
-        return exit_code(exc)
-    except StorageError as exc:
-        print(f"uavtrack-sim: error: {exc}", file=sys.stderr)
-        return ExitStatus.FAILED
+    try:
+        got, stopped = resumable(work, out, "map")
     finally:
         if client is not None:
             client.close()
+    if stopped is not None:
+        return stopped
+    m, counts, js, png = got
     print(
         f"{counts['finished']} runs in {out}/results.sqlite ({counts['ran_now']} flown now, "
         f"the rest resumed)"
