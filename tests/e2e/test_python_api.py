@@ -127,6 +127,19 @@ def test_a_flight_in_memory_writes_no_file(tmp_path, monkeypatch):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_flight_reads_its_log_when_asked_and_refuses_a_log_replaced_since(tmp_path):
+    scn = tracker.load_scenario(ROOT / "scenarios" / "circle_kinematic.yaml", SHORT)
+    first = tracker.fly(scn, seed=1, out=tmp_path / "run")
+    assert first._read is not None  # nothing read yet: the CLI, which wants the summary, stops here
+    n = len(first.topic("/tracker")["t_s"])
+    assert first._read is None and n == 101
+    stale = tracker.fly(scn, seed=2, out=tmp_path / "run2")
+    tracker.fly(scn, seed=3, out=tmp_path / "run2", force=True)  # the same folder, flown again
+    with pytest.raises(tracker.UserError, match="replaced or changed since this flight"):
+        stale.topic("/tracker")
+    assert tracker.read_log(tmp_path / "run2").summary.seed == 3
+
+
 def test_a_batch_frame_has_one_row_per_run_and_the_cli_resumes_the_apis_batch(tmp_path):
     scn_file = tmp_path / "mc.yaml"
     raw = {

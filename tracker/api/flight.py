@@ -109,12 +109,15 @@ class Flight:
     """One flight: its ``summary`` and every topic of its log.
 
     ``topic(T)`` gives every field of topic ``T`` as numpy arrays, ``t_s`` (sim seconds)
-    first; ``to_pandas(T)`` the same as a DataFrame. The arrays are read-only views."""
+    first; ``to_pandas(T)`` the same as a DataFrame. The arrays are read-only views. The log
+    is read when a topic, the events or the topics' names are first asked for (``log`` may be
+    a ``RunLog`` or a function giving one): a flight whose caller wants only its summary, as
+    the CLI does, never reads its log back."""
 
     def __init__(
         self,
         summary: Summary | None,
-        log: RunLog | None,
+        log: RunLog | Callable[[], RunLog | None] | None,
         out: Path | None = None,
         unwritten: tuple[str, ...] = (),
         fault: str | None = None,
@@ -123,10 +126,14 @@ class Flight:
         self.out = out  # the run's folder (None: flown in memory)
         self.unwritten = unwritten  # what the flight could not write, one phrase each
         self.fault = fault  # "log writer" | "output folder": the machinery failed, not the flight
-        self._log = log
-        for cols in log.topics.values() if log else ():
-            for a in cols.values():
-                a.flags.writeable = False
+        self._read = log if callable(log) else None
+        self._cache = None if callable(log) else _frozen(log)
+
+    @property
+    def _log(self) -> RunLog | None:
+        if self._read is not None:
+            self._cache, self._read = _frozen(self._read()), None
+        return self._cache
 
     def __repr__(self) -> str:
         s = self.summary
@@ -183,6 +190,14 @@ class Flight:
     def skipped(self) -> list[str]:
         """What of a damaged log could not be read, one phrase each (empty: all of it)."""
         return list(self._log.skipped) if self._log else []
+
+
+def _frozen(log: RunLog | None) -> RunLog | None:
+    """``log`` with every column read-only (the Flight's arrays are views of it)."""
+    for cols in log.topics.values() if log else ():
+        for a in cols.values():
+            a.flags.writeable = False
+    return log
 
 
 class DesignWarning(UserWarning):
@@ -253,18 +268,37 @@ def fly(
 
 def _flight_of(res: RunResult) -> Flight:
     """The Flight of a run's result: its summary as summary.json gives it back, its log read
-    by the one reader (from the file, or from the bytes held in memory)."""
+    by the one reader (from the file, or from the bytes held in memory) when first asked for."""
     source = res.log_bytes if res.out_dir is None else res.out_dir / LOG_FILE
-    log = None
-    if source is not None:
+    seen = _fingerprint(source) if isinstance(source, Path) else None
+
+    def log() -> RunLog | None:
+        if source is None:
+            return None
+        if seen is not None and _fingerprint(source) != seen:
+            raise UserError(
+                f"{source}: replaced or changed since this flight wrote it (another run in "
+                "that folder?); tracker.read_log reads what is there now"
+            )
         try:
-            log = _read_mcap(source)
+            return _read_mcap(source)
         except UserError:  # nothing readable (the writer died at once): the summary still is
-            log = None
+            return None
+
     summary = Summary.of(res.summary)
     if res.out_dir is None and summary.log is not None:  # no file: the log was held in memory
         summary.log["file"] = None
     return Flight(summary, log, res.out_dir, tuple(res.unwritten), res.fault)
+
+
+def _fingerprint(path: Path) -> tuple[int, int, int] | None:
+    """(inode, size, mtime) of the file at ``path``, None if there is none: a Flight reading
+    its log late checks that the file is still the one its flight wrote."""
+    try:
+        st = path.stat()
+    except OSError:
+        return None
+    return st.st_ino, st.st_size, st.st_mtime_ns
 
 
 def read_log(path: str | Path) -> Flight:

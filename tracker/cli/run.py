@@ -28,6 +28,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else Path("runs") / Path(args.scenario).stem
     if scn.vehicles is not None:  # a fleet: one row per vehicle
         return _run_fleet(args, scn, out)
+    from tracker.viz.fig5 import prestart
+
+    prestart()  # the figure's helper imports matplotlib while the flight's modules load
     from tracker.api.flight import fly
 
     try:

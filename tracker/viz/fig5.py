@@ -1,14 +1,16 @@
 """fig5.png: the paper's Fig. 5 panels from a run's control samples.
 
-Drawing costs about a second, half of it importing matplotlib, so a run starts a
-``Fig5Process`` before it flies: it imports matplotlib on another core while the flight runs,
-then draws the columns it is handed at the end (``python -m tracker.viz.fig5``; stdin: one JSON
+Drawing costs about a second, half of it importing matplotlib and most of the rest laying out
+the panels' text and ticks, so a run starts a ``Fig5Process`` before it flies: it imports
+matplotlib and draws the empty figure (``skeleton``) on another core while the flight runs,
+then fills in the columns it is handed at the end (``python -m tracker.viz.fig5``; stdin: one JSON
 line {"path", "title"}, then the columns as .npz; an empty stdin draws nothing). A figure the
 file system refuses is removed, and the process exits EXIT_UNWRITTEN with the reason on stdout.
 """
 
 from __future__ import annotations
 
+import atexit
 import contextlib
 import io
 import json
@@ -24,11 +26,36 @@ from tracker.subproc import spawn_module, write_all
 EXIT_UNWRITTEN = 3  # the figure could not be written (its strerror on stdout; no traceback)
 
 
+_PRESTARTED: list[subprocess.Popen] = []  # started by ``prestart``, for the next Fig5Process
+
+
+def _spawn() -> subprocess.Popen:
+    return spawn_module("tracker.viz.fig5", stdout=subprocess.PIPE)
+
+
+def prestart() -> None:
+    """Start the figure's process now, before the flight's own modules are imported: the next
+    ``Fig5Process()`` of this process adopts it (the CLI calls this once the scenario is read,
+    which gives the helper the flight's import time as a head start). One that no flight adopts
+    is ended when this process exits (it draws nothing)."""
+    if not _PRESTARTED:
+        _PRESTARTED.append(_spawn())
+        atexit.register(_end_unadopted)
+
+
+def _end_unadopted() -> None:
+    for proc in _PRESTARTED:
+        with contextlib.suppress(OSError):
+            proc.kill()
+            proc.wait()
+    _PRESTARTED.clear()
+
+
 class Fig5Process:
     """fig5.png drawn by a process started ahead of the flight (see the module docstring)."""
 
     def __init__(self) -> None:
-        self._proc = spawn_module("tracker.viz.fig5", stdout=subprocess.PIPE)
+        self._proc = _PRESTARTED.pop() if _PRESTARTED else _spawn()
         self.sent = False  # the columns were handed over (``send``)
 
     def draw(self, cols: dict[str, np.ndarray], path: Path, title: str) -> None:
@@ -72,11 +99,7 @@ class Fig5Process:
 
 def main() -> int:
     report_at_exit("fig5")  # for `uavtrack-sim bench` (only with its variable set)
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot  # noqa: F401  (the import is what this process is started early for)
-
+    drawn = skeleton()  # what this process is started early for: its fixed cost, while we fly
     data = sys.stdin.buffer.read()
     if not data:
         return 0
@@ -85,7 +108,7 @@ def main() -> int:
     path = Path(spec["path"])
     try:
         with np.load(io.BytesIO(npz)) as z:
-            plot_fig5({k: z[k] for k in z.files}, path, spec["title"])
+            fill(*drawn, {k: z[k] for k in z.files}, path, spec["title"])
     except OSError as exc:  # a full disk, a folder gone: no traceback, no half-written file
         with contextlib.suppress(OSError):
             path.unlink(missing_ok=True)
@@ -144,46 +167,78 @@ def mark_events(axes, cols: dict[str, np.ndarray]) -> int:
     return len(starts)
 
 
-def plot_fig5(cols: dict[str, np.ndarray], path: Path, title: str = "") -> None:
+# (panel, column, style, label) of every line; the panels' y labels and fixed limits below
+LINES = (
+    (0, "x_e_m", {"lw": 0.5, "alpha": 0.5}, "measured"),
+    (0, "x_e_true_m", {"lw": 1.0}, "true"),
+    (1, "y_e_m", {"lw": 0.5, "alpha": 0.5}, "measured"),
+    (1, "y_e_true_m", {"lw": 1.0}, "true"),
+    (2, "psi_e_rad", {"lw": 0.5, "alpha": 0.5}, "measured"),
+    (2, "psi_e_true_rad", {"lw": 1.0}, "true"),
+    (3, "v_cmd_mps", {"lw": 0.5, "alpha": 0.6}, "V_c"),
+    (3, "airspeed_mps", {"lw": 1.0}, "V"),
+    (3, "v_r_mps", {"color": "k", "ls": "--", "lw": 0.8}, "V_r"),
+    (4, "psi_cmd_rad", {"lw": 0.5, "alpha": 0.6}, "psi_c"),
+    (4, "psi_rad", {"lw": 1.0}, "psi"),
+    (5, "x_r_m", {"color": "k", "ls": "--", "lw": 0.8}, "reference"),
+    (5, "x_m", {"lw": 1.0}, "flown"),
+)
+Y_LABELS = ("x_e [m]", "y_e [m]", "psi_e [rad]", "airspeed [m/s]", "heading [rad] (unwrapped)")
+Y_LIMITS = {0: (-100, 100), 1: (-100, 100), 3: (10, 40)}
+EAST_OF = {"x_r_m": "y_r_m", "x_m": "y_m"}  # the map panel draws north against east
+
+
+def skeleton():
+    """The figure without its data: panels, labels, legends and one empty line per column,
+    drawn once so that a process started ahead of the flight has laid out the text and made
+    the ticks (the figure's fixed cost) before the columns arrive. (figure, axes, lines)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    cols = _plotted(cols)
-    t = cols["t_s"]
     fig, ax = plt.subplots(3, 2, figsize=(11, 10))
     ax = ax.ravel()
-    ax[0].plot(t, cols["x_e_m"], lw=0.5, alpha=0.5, label="measured")
-    ax[0].plot(t, cols["x_e_true_m"], lw=1.0, label="true")
-    ax[0].set(ylabel="x_e [m]", ylim=(-100, 100))
-    ax[1].plot(t, cols["y_e_m"], lw=0.5, alpha=0.5, label="measured")
-    ax[1].plot(t, cols["y_e_true_m"], lw=1.0, label="true")
-    ax[1].set(ylabel="y_e [m]", ylim=(-100, 100))
-    ax[2].plot(t, cols["psi_e_rad"], lw=0.5, alpha=0.5, label="measured")
-    ax[2].plot(t, cols["psi_e_true_rad"], lw=1.0, label="true")
-    ax[2].set(ylabel="psi_e [rad]")
-    ax[3].plot(t, cols["v_cmd_mps"], lw=0.5, alpha=0.6, label="V_c")
-    ax[3].plot(t, cols["airspeed_mps"], lw=1.0, label="V")
-    ax[3].plot(t, cols["v_r_mps"], "k--", lw=0.8, label="V_r")
-    ax[3].set(ylabel="airspeed [m/s]", ylim=(10, 40))
-    ax[4].plot(t, cols["psi_cmd_rad"], lw=0.5, alpha=0.6, label="psi_c")
-    ax[4].plot(t, np.unwrap(cols["psi_rad"]), lw=1.0, label="psi")
-    ax[4].set(ylabel="heading [rad] (unwrapped)")
-    ax[5].plot(cols["y_r_m"], cols["x_r_m"], "k--", lw=0.8, label="reference")
-    ax[5].plot(cols["y_m"], cols["x_m"], lw=1.0, label="flown")
-    ax[5].set(xlabel="east y [m]", ylabel="north x [m]", aspect="equal")
-    mark_events(ax[:5], cols)
-    for a in ax[:5]:
-        a.set_xlabel("t [s]")
+    lines = {col: ax[i].plot([], [], label=label, **style)[0] for i, col, style, label in LINES}
     for i, a in enumerate(ax):
+        if i < 5:
+            a.set(xlabel="t [s]", ylabel=Y_LABELS[i])
         a.grid(alpha=0.3)
         a.legend(fontsize=8, loc="upper left" if i == 4 else "upper right")  # heading grows
-    fig.suptitle(title)
+    ax[5].set(xlabel="east y [m]", ylabel="north x [m]", aspect="equal")
     # fixed margins: tight_layout would draw the figure once more (a third of the time)
     fig.subplots_adjust(left=0.08, right=0.98, top=0.94, bottom=0.055, hspace=0.28, wspace=0.22)
+    fig.canvas.draw()
+    return fig, ax, lines
+
+
+def fill(fig, ax, lines, cols: dict[str, np.ndarray], path: Path, title: str = "") -> None:
+    """Draw ``cols`` into a ``skeleton`` and write it to ``path``."""
+    import matplotlib.pyplot as plt
+
+    cols = _plotted(cols)
+    t = cols["t_s"]
+    for col, line in lines.items():
+        if col in EAST_OF:
+            line.set_data(cols[EAST_OF[col]], cols[col])
+        else:
+            line.set_data(t, np.unwrap(cols[col]) if col == "psi_rad" else cols[col])
+    for i, a in enumerate(ax):
+        a.relim()
+        a.autoscale_view()
+        if i in Y_LIMITS:
+            a.set_ylim(Y_LIMITS[i])
+    mark_events(ax[:5], cols)
+    if cols.get("event_start_s") is not None and len(cols["event_start_s"]):
+        ax[0].legend(fontsize=8, loc="upper right")  # with the event's entry
+    fig.suptitle(title)
     fig.savefig(path, dpi=100)
     plt.close(fig)
+
+
+def plot_fig5(cols: dict[str, np.ndarray], path: Path, title: str = "") -> None:
+    """fig5.png of ``cols`` at ``path``, in one call."""
+    fill(*skeleton(), cols, path, title)
 
 
 if __name__ == "__main__":
