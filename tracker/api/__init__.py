@@ -19,8 +19,9 @@ from tracker.errors import ExitStatus, FlightError, TrackerError, UserError
 
 if TYPE_CHECKING:
     from tracker.api.batches import Batch, Comparison, batch, compare
-    from tracker.api.flight import Flight, MissingDependency, Summary, fly, read_log
+    from tracker.api.flight import Flight, fly, read_log
     from tracker.api.scenarios import load_scenario
+    from tracker.api.summary import MissingDependency, Summary
     from tracker.sim.scenario import Scenario, ScenarioError
 
 # each name's module, imported on first use: loading a scenario (``tracker.api.scenarios``)
@@ -31,8 +32,8 @@ _WHERE = {
     "batch": "tracker.api.batches",
     "compare": "tracker.api.batches",
     "Flight": "tracker.api.flight",
-    "MissingDependency": "tracker.api.flight",
-    "Summary": "tracker.api.flight",
+    "MissingDependency": "tracker.api.summary",
+    "Summary": "tracker.api.summary",
     "fly": "tracker.api.flight",
     "read_log": "tracker.api.flight",
     "load_scenario": "tracker.api.scenarios",

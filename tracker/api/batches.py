@@ -10,8 +10,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from tracker.api.flight import pandas_module
 from tracker.api.scenarios import Overrides, ScenarioSource, existing_file
+from tracker.api.summary import pandas_module
 from tracker.batch.compare import check_laws, registered_laws, run_compare
 from tracker.batch.report import load_rows
 from tracker.batch.runner import run_batch

@@ -13,7 +13,7 @@ from tracker.cli.text import table
 from tracker.errors import ExitStatus, FlightError, UserError
 
 if TYPE_CHECKING:  # the parser imports this module: the flight's modules only to fly
-    from tracker.api.flight import Summary
+    from tracker.api.summary import Summary
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
