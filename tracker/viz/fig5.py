@@ -232,7 +232,8 @@ def fill(fig, ax, lines, cols: dict[str, np.ndarray], path: Path, title: str = "
     if cols.get("event_start_s") is not None and len(cols["event_start_s"]):
         ax[0].legend(fontsize=8, loc="upper right")  # with the event's entry
     fig.suptitle(title)
-    fig.savefig(path, dpi=100)
+    # zlib's fastest level: the PNG encoder was a fifth of the figure's time at the default
+    fig.savefig(path, dpi=100, pil_kwargs={"compress_level": 1})
     plt.close(fig)
 
 
