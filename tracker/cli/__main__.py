@@ -1,7 +1,5 @@
-"""``python -m tracker.cli.main``: the same as the ``uavtrack-sim`` command."""
+"""``python -m tracker.cli``: the same as the ``uavtrack-sim`` command."""
 
-import sys
+from tracker.cli.main import entry
 
-from tracker.cli.main import main
-
-sys.exit(main())
+entry()

@@ -7,6 +7,8 @@ error ends in one line on stderr and exit status 2, never a traceback.
 from __future__ import annotations
 
 import argparse
+import atexit
+import contextlib
 import os
 import sys
 import warnings
@@ -87,6 +89,25 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+_FAST_EXIT = [False]  # the parsed command lets its process end without the teardown (``entry``)
+
+
+def entry() -> None:
+    """The ``uavtrack-sim`` program: ``main``, then exit. A command that declares
+    ``fast_exit`` (one flight: every file closed and every helper process waited for when it
+    returns, no thread left) ends its process with ``os._exit`` once the streams are flushed
+    and the atexit handlers have run, skipping the interpreter's teardown of its modules
+    (numpy, pydantic, JSBSim: ~60 ms of every run on this project's machine, for nothing)."""
+    rc = main()
+    if not _FAST_EXIT[0]:
+        sys.exit(rc)
+    for stream in (sys.stdout, sys.stderr):  # None when the shell closed it
+        with contextlib.suppress(OSError, ValueError, AttributeError):
+            stream.flush()
+    atexit._run_exitfuncs()
+    os._exit(rc)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     try:
@@ -105,6 +126,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_USAGE
     except SystemExit as exc:  # --help (0) prints and exits
         return int(exc.code or 0)
+    _FAST_EXIT[0] = bool(getattr(args, "fast_exit", False))
     if not getattr(args, "func", None):
         parser.print_help()
         print(

@@ -159,4 +159,4 @@ def add_run(sub: argparse._SubParsersAction) -> None:
         help="replace a previous run's files in --out (refused if it holds anything else; "
         "default: refuse a folder that is not empty)",
     )
-    p.set_defaults(func=_cmd_run)
+    p.set_defaults(func=_cmd_run, fast_exit=True)  # one flight: no thread outlives it
