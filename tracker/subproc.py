@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import atexit
 import contextlib
 import os
 import subprocess
@@ -49,3 +50,17 @@ def widen_pipe(pipe, nbytes: int) -> None:
     if set_size is not None:
         with contextlib.suppress(OSError):
             fcntl.fcntl(pipe.fileno(), set_size, nbytes)
+
+
+def exit_now(code: int) -> None:
+    """End this process with ``code`` without the interpreter's teardown of its modules
+    (matplotlib, protobuf, numpy, JSBSim: 30-100 ms on this project's machine, which the
+    process waiting for this one would wait through for nothing): the standard streams are
+    flushed and the atexit handlers run first. Only for a process whose files are all closed
+    and that has no thread left to finish: a run's helpers once their file is written, and
+    ``uavtrack-sim run`` (``tracker.cli.main.entry``)."""
+    for stream in (sys.stdout, sys.stderr):  # None when the shell closed it
+        with contextlib.suppress(OSError, ValueError, AttributeError):
+            stream.flush()
+    atexit._run_exitfuncs()
+    os._exit(code)

@@ -7,8 +7,6 @@ error ends in one line on stderr and exit status 2, never a traceback.
 from __future__ import annotations
 
 import argparse
-import atexit
-import contextlib
 import os
 import sys
 import warnings
@@ -95,17 +93,14 @@ _FAST_EXIT = [False]  # the parsed command lets its process end without the tear
 def entry() -> None:
     """The ``uavtrack-sim`` program: ``main``, then exit. A command that declares
     ``fast_exit`` (one flight: every file closed and every helper process waited for when it
-    returns, no thread left) ends its process with ``os._exit`` once the streams are flushed
-    and the atexit handlers have run, skipping the interpreter's teardown of its modules
-    (numpy, pydantic, JSBSim: ~60 ms of every run on this project's machine, for nothing)."""
+    returns, no thread left) skips the interpreter's teardown (``tracker.subproc.exit_now``:
+    ~60 ms of every run on this project's machine)."""
     rc = main()
     if not _FAST_EXIT[0]:
         sys.exit(rc)
-    for stream in (sys.stdout, sys.stderr):  # None when the shell closed it
-        with contextlib.suppress(OSError, ValueError, AttributeError):
-            stream.flush()
-    atexit._run_exitfuncs()
-    os._exit(rc)
+    from tracker.subproc import exit_now
+
+    exit_now(rc)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

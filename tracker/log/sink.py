@@ -44,6 +44,7 @@ from tracker.log.message_adder import message_adder
 from tracker.log.path_record import scene_of_frame
 from tracker.log.wire import PoseEncoder, TransformEncoder, doubles_encoder
 from tracker.peak_rss import report_at_exit
+from tracker.subproc import exit_now
 
 FRAME = struct.Struct("<BHQI")
 KIND_PROTOBUF, KIND_DOUBLES, KIND_POSE, KIND_TRANSFORM, KIND_METADATA, KIND_POSE_TF = range(6)
@@ -281,4 +282,4 @@ def _say(data: bytes) -> None:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    exit_now(main())  # its file is closed: the one waiting for it need not wait more

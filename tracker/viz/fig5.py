@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from tracker.peak_rss import report_at_exit
-from tracker.subproc import spawn_module, write_all
+from tracker.subproc import exit_now, spawn_module, write_all
 
 EXIT_UNWRITTEN = 3  # the figure could not be written (its strerror on stdout; no traceback)
 
@@ -243,4 +243,4 @@ def plot_fig5(cols: dict[str, np.ndarray], path: Path, title: str = "") -> None:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    exit_now(main())  # its file is closed: the one waiting for it need not wait more
