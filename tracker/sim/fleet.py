@@ -30,7 +30,7 @@ from tracker.messages import ReferencePose
 from tracker.reference.sampled import SampledReference
 from tracker.sim.build import Built, build
 from tracker.sim.fleet_scenario import fleet_seeds, vehicle_scenarios
-from tracker.sim.loop import Diverged, Observer, autopilot_command, tracker_sample
+from tracker.sim.loop import Diverged, Observer, autopilot_command, fly_ticks, tracker_sample
 from tracker.sim.scenario import Scenario
 
 FLYING, COMPLETED, DIVERGED, ERROR = "flying", "completed", "diverged", "error"
@@ -120,7 +120,7 @@ class _Flying:
         b = v.built
         self.v, self.last_tick = v, last_tick
         self.block = b.aircraft.ticks_per_step
-        self.step, self.nav, self.law, self.guard = b.aircraft.step, b.navigation, b.law, b.guard
+        self.nav, self.law, self.guard = b.navigation, b.law, b.guard
         self.nav_step = b.navigation.on_step if b.navigation.per_step else None
         params = b.law.params()
         self.k_x, self.k_y = params.get("k_x", math.nan), params.get("k_y", math.nan)
@@ -161,29 +161,11 @@ class _Flying:
 
     def ticks(self, k0: int, k1: int) -> None:
         """Ticks k0..k1-1 (and the last tick observed, never stepped past); Diverged as in
-        ``run_loop``."""
-        cmd, step, guard, on_tick, nav_step = (
-            self.cmd,
-            self.step,
-            self.guard,
-            self.on_tick,
-            self.nav_step,
-        )
-        state, n = self.state, self.last_tick
-        try:
-            for k in range(k0, min(k1, n + 1), self.block):
-                if on_tick:
-                    surfaces = self.aircraft.last
-                    for f in on_tick:
-                        f(k, state, cmd, surfaces)
-                if guard is not None and (reason := guard(state)) is not None:
-                    raise Diverged(k, state.t_s, reason)
-                if k < n:
-                    state = step(cmd)
-                    if nav_step is not None:
-                        nav_step(state)
-        finally:
-            self.state = state
+        ``run_loop`` (``fly_ticks``: the same steps)."""
+        n = self.last_tick
+        ticks = range(k0, min(k1, n + 1), self.block)
+        self.state = fly_ticks(self.aircraft, self.state, self.cmd, ticks, n, self.on_tick,
+                               self.guard, self.nav_step)  # fmt: skip
 
 
 ENVELOPE_MARGIN_MPS = 1.0  # V_r gamma' stays this far inside the ground speeds flyable: room
@@ -254,7 +236,8 @@ def fly_fleet(
                 _drop(fleet, i, DIVERGED, str(exc), exc.t_s)
             except fatal:
                 raise
-            except Exception as exc:  # a crash of one vehicle's model ends that vehicle
+            except Exception as exc:  # a crash of one vehicle's model ends that vehicle, at
+                # the control sample whose steps it crashed in
                 _drop(fleet, i, ERROR, f"{type(exc).__name__}: {exc}", f.state.t_s)
         if on_coordination is not None:
             alive = np.array([v.status == FLYING for v in fleet.vehicles])

@@ -173,7 +173,6 @@ def run_loop(
     nav_step = nav.on_step if nav.per_step else None
     params = law.params()
     k_x, k_y = params.get("k_x", math.nan), params.get("k_y", math.nan)
-    step = aircraft.step
     state = initial_state
     # the first heading command is taken on the branch nearest the aircraft's own heading
     psi_cmd_prev: float = initial_state.psi_rad
@@ -192,15 +191,37 @@ def run_loop(
             sample = tracker_sample(ref, meas, state, out, k_x, k_y)
             for f in on_control:
                 f(sample, state, meas)
-        for k in range(k0, min(k0 + n_c, n_ticks + 1), block):
-            if on_tick:
-                surfaces = aircraft.last
-                for f in on_tick:
-                    f(k, state, cmd, surfaces)
-            if guard is not None and (reason := guard(state)) is not None:
-                raise Diverged(k, state.t_s, reason)
-            if k < n_ticks:
-                state = step(cmd)
-                if nav_step is not None:
-                    nav_step(state)
+        state = fly_ticks(aircraft, state, cmd, range(k0, min(k0 + n_c, n_ticks + 1), block),
+                          n_ticks, on_tick, guard, nav_step)  # fmt: skip
+    return state
+
+
+def fly_ticks(
+    aircraft: Aircraft,
+    state: AircraftState,
+    cmd: AutopilotCommand,
+    ticks: range,
+    last_tick: int,
+    on_tick: Sequence[Callable],
+    guard: Guard | None,
+    nav_step: Callable[[AircraftState], None] | None,
+) -> AircraftState:
+    """The aircraft steps of one control period under the command held: at each tick of
+    ``ticks`` (whole aircraft steps) the observers' ``on_tick`` and the guard see the state,
+    then the aircraft steps (never past ``last_tick``, which is observed only) and the
+    navigation block's per-step predict sees the new state. Returns the last state;
+    ``Diverged`` when the guard gives a reason. One vehicle's loop (``run_loop``) and each
+    vehicle of a fleet (``tracker.sim.fleet``) step through this one function."""
+    step = aircraft.step
+    for k in ticks:
+        if on_tick:
+            surfaces = aircraft.last
+            for f in on_tick:
+                f(k, state, cmd, surfaces)
+        if guard is not None and (reason := guard(state)) is not None:
+            raise Diverged(k, state.t_s, reason)
+        if k < last_tick:
+            state = step(cmd)
+            if nav_step is not None:
+                nav_step(state)
     return state
