@@ -60,7 +60,10 @@ from tracker.sim.loop import Observer
 from tracker.subproc import spawn_module, widen_pipe, write_all
 from tracker.units import NS_PER_S
 
-FLUSH_BYTES = 16 * 1024  # frames go to the writer process in pieces this size (~2.5 sim s)
+# frames go to the writer process in pieces this size (~9 sim s at the default rates): each
+# hand-over costs ~150 us of the flight (the write, the signals held over it, the folder check),
+# 5 % of the loop at 16 KiB, a quarter of that at 64 KiB
+FLUSH_BYTES = 64 * 1024
 SQRT_HALF = math.sqrt(0.5)
 WORLD_TO_NED_Q = (SQRT_HALF, SQRT_HALF, 0.0, 0.0)  # ENU -> NED: 180 deg about (1, 1, 0)/sqrt 2
 
