@@ -73,13 +73,11 @@ class WindEstimator:
         """``period_s``: the control period it is queried at (1 / f_c)."""
         self.inner = inner
         self.per_step = inner.per_step
+        self.on_step = inner.on_step  # the inner block's own predict, every aircraft step
         self._a = lowpass_gain(period_s, tau_s)
         self._w: tuple[float, float] | None = None
         self._seen: NavEstimate | None = None  # the inner block's last output, and ours
         self._out: NavEstimate | None = None
-
-    def on_step(self, state: AircraftState) -> None:
-        self.inner.on_step(state)
 
     def measure(self, state: AircraftState) -> NavEstimate:
         """The inner measurement with the wind; when the inner block has nothing new (the
@@ -100,12 +98,10 @@ class KnownWind:
     def __init__(self, inner, wind_ne_mps: tuple[float, float]):
         self.inner = inner
         self.per_step = inner.per_step
+        self.on_step = inner.on_step  # the inner block's own predict, every aircraft step
         self._wind = wind_ne_mps
         self._seen: NavEstimate | None = None
         self._out: NavEstimate | None = None
-
-    def on_step(self, state: AircraftState) -> None:
-        self.inner.on_step(state)
 
     def measure(self, state: AircraftState) -> NavEstimate:
         nav = self.inner.measure(state)
