@@ -29,79 +29,10 @@ from pathlib import Path
 
 from aircraft import DEFAULT_AIRCRAFT
 from tracker import peak_rss
-from tracker.bench import EXTRA, bounded, end_to_end, nav_cost
+from tracker.bench import EXTRA, bounded, end_to_end, loops, nav_cost
 
-ROOT = Path(__file__).resolve().parents[2]
-SCENARIO = ROOT / "scenarios" / "low2010_auto.yaml"
+SCENARIO = loops.SCENARIO
 FAST_AUTOPILOT_HZ = 40.0  # shows what the Python autopilot's rate costs
-
-
-def _bare(seconds: float) -> float:
-    from aircraft.jsbsim_plant import JSBSimPlant
-    from aircraft.trim import trim
-
-    plant = JSBSimPlant(DEFAULT_AIRCRAFT)
-    r = trim(plant, 25.0, 300.0)
-    plant.command(r.throttle, r.elevator, r.aileron, r.rudder)
-    n = round(seconds * 120)
-    run = plant.fdm.run
-    t0 = time.perf_counter()
-    for _ in range(n):
-        run()
-    return n / (time.perf_counter() - t0)
-
-
-def _profile_at(rate_hz: float, tmp: Path) -> Path:
-    """A copy of the aerosonde autopilot profile running at ``rate_hz``."""
-    import yaml
-
-    from autopilot.profile import profile_path
-
-    raw = yaml.safe_load(profile_path(DEFAULT_AIRCRAFT).read_text())
-    raw["rate_hz"] = rate_hz
-    path = tmp / f"autopilot_{rate_hz:g}hz.yaml"
-    path.write_text(yaml.safe_dump(raw))
-    return path
-
-
-def _loop(
-    seconds: float,
-    aircraft: str = DEFAULT_AIRCRAFT,
-    log_dir: Path | None = None,
-    profile: Path | None = None,
-    overrides: tuple[tuple[str, object], ...] = (),
-):
-    from tracker.log.writer import McapLogger
-    from tracker.sim.build import build
-    from tracker.sim.scenario import load_scenario
-
-    ov = [("duration_s", seconds), ("t_settle_s", 0.0), ("aircraft", aircraft)]  # no metrics
-    if profile is not None:
-        ov.append(("profile", str(profile)))
-    ov += overrides
-    scn = load_scenario(SCENARIO, ov)
-    b = build(scn)
-    observers = []
-    if log_dir is not None:
-        r = scn.rates
-        observers.append(
-            McapLogger(
-                log_dir / "bench.mcap",
-                r.sim_hz,
-                1,
-                round(r.sim_hz / scn.log.pose_hz),
-                scn.altitude_m,
-            )
-        )
-    for o in observers:
-        o.wait_ready()  # the writer's start-up is a fixed cost, not a per-step one
-    t0 = time.perf_counter()
-    b.fly(scn.n_ticks, observers)
-    for o in observers:
-        o.close()  # counted: the log is done when the writer has finalised the file
-    dt = time.perf_counter() - t0
-    size = (log_dir / "bench.mcap").stat().st_size if log_dir is not None else 0
-    return scn.n_ticks / dt, size / seconds
 
 
 def _first_step_s() -> float:
@@ -132,22 +63,25 @@ def _end_to_end_s(duration_s: float) -> tuple[float, dict[str, float]]:
 
 def bench(seconds: float = 500.0, repeats: int = 7, long_run: bool = False) -> dict:
     os.environ.setdefault("MPLCONFIGDIR", tempfile.mkdtemp())
+    for xs in loops.CPU.values():
+        xs.clear()
     a, b, c, c_ekf, k, bytes_per_s, b_fast = [], [], [], [], [], [], []
     b_ekf: dict[str, list[float]] = {name: [] for name in nav_cost.EKF}
     with tempfile.TemporaryDirectory() as tmp:
-        fast = _profile_at(FAST_AUTOPILOT_HZ, Path(tmp))
+        fast = loops.profile_at(FAST_AUTOPILOT_HZ, Path(tmp))
         for _ in range(repeats):
-            a.append(_bare(seconds))
-            b.append(_loop(seconds)[0])
-            steps, bps = _loop(seconds, log_dir=Path(tmp))
+            a.append(loops.bare(seconds))
+            b.append(loops.loop(seconds, cpu_key="b")[0])
+            steps, bps = loops.loop(seconds, log_dir=Path(tmp), cpu_key="c")
             c.append(steps)
             bytes_per_s.append(bps)
-            c_ekf.append(_loop(seconds, log_dir=Path(tmp), overrides=nav_cost.EKF["ekf"])[0])
-            b_fast.append(_loop(seconds, profile=fast)[0])
+            ekf = nav_cost.EKF["ekf"]
+            c_ekf.append(loops.loop(seconds, log_dir=Path(tmp), overrides=ekf, cpu_key="c_ekf")[0])
+            b_fast.append(loops.loop(seconds, profile=fast)[0])
             for name, overrides in nav_cost.EKF.items():
-                b_ekf[name].append(_loop(seconds, overrides=overrides)[0])
-            k.append(_loop(seconds, aircraft="kinematic")[0])
-    med = statistics.median
+                b_ekf[name].append(loops.loop(seconds, overrides=overrides)[0])
+            k.append(loops.loop(seconds, aircraft="kinematic")[0])
+    med, cpu = statistics.median, loops.CPU
 
     def ratio(xs: list[float]) -> float:
         """Best against best: on a shared machine interference only ever slows a repeat."""
@@ -172,6 +106,7 @@ def bench(seconds: float = 500.0, repeats: int = 7, long_run: bool = False) -> d
         "ratio_c_ekf_over_a": ratio(c_ekf),
         "ratio_b_over_a_autopilot_fast": ratio(b_fast),
         **(nav_cost.ratios(b_ekf, b, a) | _path_cost().result()),
+        **{f"ratio_{k}_over_a_cpu": max(cpu[k]) / max(cpu["a"]) for k in ("b", "c", "c_ekf")},
         "ratio_b_over_a_paired_median": paired(b),
         "ratio_c_over_a_paired_median": paired(c),
         "mcap_bytes_per_sim_s": med(bytes_per_s),  # the same every repeat (same seed)
@@ -228,6 +163,11 @@ def print_report(res: dict) -> None:
             f"{res['ratio_c_over_a']:.3f} (paired: {res['ratio_c_over_a_paired_median']:.3f})",
         ),
         ("c/a with the EKF, a fix every sample", f"{res['ratio_c_ekf_over_a']:.3f}"),
+        (
+            "the same in this process's CPU time",
+            f"b/a {res['ratio_b_over_a_cpu']:.3f}, c/a {res['ratio_c_over_a_cpu']:.3f}, "
+            f"c/a with the EKF {res['ratio_c_ekf_over_a_cpu']:.3f} (not the writer's process)",
+        ),
         (
             f"b/a, autopilot at {FAST_AUTOPILOT_HZ:g} Hz",
             f"{res['ratio_b_over_a_autopilot_fast']:.3f}",
