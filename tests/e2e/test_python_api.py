@@ -140,6 +140,22 @@ def test_a_flight_reads_its_log_when_asked_and_refuses_a_log_replaced_since(tmp_
     assert tracker.read_log(tmp_path / "run2").summary.seed == 3
 
 
+def test_a_figure_helper_started_in_another_folder_draws_where_the_flight_writes(
+    tmp_path, monkeypatch
+):
+    from tracker.viz import fig5
+
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    monkeypatch.chdir(tmp_path / "a")
+    fig5.prestart()  # as the CLI starts it, then left unadopted (a run refused, say)
+    monkeypatch.chdir(tmp_path / "b")
+    scn = tracker.load_scenario(ROOT / "scenarios" / "circle_kinematic.yaml", SHORT)
+    tracker.fly(scn, out="runs/x")  # adopts the helper: the relative folder is b's
+    assert (tmp_path / "b" / "runs" / "x" / "fig5.png").stat().st_size > 0
+    assert not (tmp_path / "a" / "runs").exists()
+
+
 def test_a_batch_frame_has_one_row_per_run_and_the_cli_resumes_the_apis_batch(tmp_path):
     scn_file = tmp_path / "mc.yaml"
     raw = {

@@ -69,7 +69,8 @@ class Fig5Process:
         columns travel, so the helper's memory does not grow with the run."""
         buf = io.BytesIO()
         np.savez(buf, **_plotted(cols))
-        head = json.dumps({"path": str(path), "title": title}).encode() + b"\n"
+        # absolute: a helper started earlier (``prestart``) may have another working folder
+        head = json.dumps({"path": str(Path(path).absolute()), "title": title}).encode() + b"\n"
         with contextlib.suppress(BrokenPipeError):  # the exit status below says what happened
             write_all(self._proc.stdin, head + buf.getvalue())
         self.sent = True
