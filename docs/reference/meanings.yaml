@@ -26,6 +26,10 @@ scenario:
     a fleet: one entry per vehicle, flown in one process on one tick clock; each key not given
     is the top level's (a vehicle's `initial` and `trajectory` are whole sections)
   vehicles[].id: "the vehicle's name: its topics are `/<id>/...` and its rows are named by it"
+  vehicles[].events: >-
+    this vehicle's own timed events (an actuator, engine, GPS or airspeed fault), flown after
+    the top level's, which act on every vehicle; wind, gust and link events are the fleet's and
+    are given at the top level only (the faults guide)
   coordination.kind: >-
     `none`: every vehicle flies its reference on t; `virtual_time`: each on its own virtual
     time gamma_i, a consensus over the network (the fleets guide)

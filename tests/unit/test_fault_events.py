@@ -62,6 +62,36 @@ def test_link_hook_says_whose_messages_are_lost_at_each_tick():
     assert link_lost(plan, 25) == frozenset()
 
 
+def test_a_link_gate_cuts_the_downed_vehicles_links_and_leaves_the_random_losses_alone():
+    """The network with a gate over ticks 10-19 on vehicle 1 of 3 (complete graph): every
+    message to or from it sent then is lost to the link; what every other link delivers, and
+    every link outside the outage, is what the same network without the gate delivers."""
+    from tracker.coordination.network import Network
+    from tracker.sim.fleet_events import LinkGate
+
+    ev = _events({"at_s": 1.0, "duration_s": 1.0, "link": {"down": ["b"]}})
+    gate = LinkGate(schedule(ev, 10.0, 100), ["a", "b", "c"])
+    a = np.ones((3, 3)) - np.eye(3)
+    nets = [Network(a, 1, 0, 0.3, np.random.default_rng(5), down) for down in (None, gate)]
+    held = []
+    for k in range(40):
+        for net in nets:
+            net.send(k, np.array([k, 100.0 + k, 200.0 + k]))
+            net.deliver(k)
+        held.append([net.last_stamp.copy() for net in nets])
+    free, gated = nets
+    assert gated.counts.lost_link == 10 * 4  # 10 send ticks, the 4 directed links of b
+    assert gated.counts.sent == free.counts.sent
+    # the random losses of the gated network are the free one's but those on b's cut links
+    assert gated.counts.lost - gated.counts.lost_link < free.counts.lost
+    for k, (s_free, s_gated) in enumerate(held):
+        np.testing.assert_array_equal(s_free[[0, 2]][:, [0, 2]], s_gated[[0, 2]][:, [0, 2]])
+        if k >= 25:  # b heard and heard of again, as without the outage (once both sent)
+            assert np.all(s_gated[1, [0, 2]] > 19) and np.all(s_gated[[0, 2], 1] > 19)
+        if 10 <= k < 20:
+            assert np.all(s_gated[1, [0, 2]] < 10) and np.all(s_gated[[0, 2], 1] < 10)
+
+
 def _state(x: float) -> AircraftState:
     nan = float("nan")
     return AircraftState(0.0, x, 0.0, 300.0, 25.0, 25.0, 25.0, 0.0, 0.0, *([nan] * 13))

@@ -5,11 +5,17 @@ per directed link of the graph), stamped with the tick it was sent at. A message
 probability ``loss`` (drawn from the network's own generator, so losses never shift another
 noise source), else it arrives ``delay_ticks`` later. A receiver keeps only the newest stamp it
 has received from each neighbour. Everything is on the integer tick clock.
+
+``down(k)``, when given, is a mask of the vehicles whose radio is out at send tick k (a link
+outage, ``tracker.sim.fleet_events``): a message whose sender or receiver is out is lost
+(counted in ``lost`` and, apart, in ``lost_link``). The random draws are made for every link
+either way, so the losses outside an outage are those of the same network without it.
 """
 
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -20,6 +26,7 @@ class Counts:
     sent: int = 0
     delivered: int = 0
     lost: int = 0
+    lost_link: int = 0  # of ``lost``: to a link outage (``down``), not to the random loss
 
 
 class Network:
@@ -35,6 +42,7 @@ class Network:
         delay_ticks: int,
         loss: float,
         rng: np.random.Generator,
+        down: Callable[[int], np.ndarray | None] | None = None,
     ):
         if period_ticks < 1 or delay_ticks < 0 or not 0.0 <= loss <= 1.0:
             raise ValueError(
@@ -44,6 +52,7 @@ class Network:
         self.n = a.shape[0]
         self.period_ticks, self.delay_ticks, self.loss = period_ticks, delay_ticks, loss
         self._rng = rng
+        self._down = down
         self._recv, self._send = np.nonzero(a > 0)  # link l: sender _send[l] -> _recv[l]
         self.last_stamp = np.full((self.n, self.n), -1, dtype=np.int64)
         self.last_value = np.zeros((self.n, self.n))
@@ -68,6 +77,11 @@ class Network:
             return
         kept = self._rng.random(n_links) >= self.loss
         self.counts.sent += n_links
+        out = self._down(k) if self._down is not None else None
+        if out is not None:
+            cut = out[self._send] | out[self._recv]
+            self.counts.lost_link += int(cut.sum())
+            kept &= ~cut
         self.counts.lost += int(n_links - kept.sum())
         if kept.any():
             s, r = self._send[kept], self._recv[kept]

@@ -201,3 +201,33 @@ def fault_spans(faults) -> dict[str, np.ndarray]:
         spans.setdefault(tr.index, [math.nan, math.nan])[0 if tr.starts else 1] = tr.t_s
     starts, ends = zip(*spans.values(), strict=True)
     return {"event_start_s": np.array(starts), "event_end_s": np.array(ends)}
+
+
+def log_fleet_faults(fleet, views: list, writer, coordination: list) -> None:
+    """A fleet's timed events on /events at their sim times: each vehicle's (its view, name
+    ``<id>/fault``) and the network's link outages (the fleet's, name ``fault``; the end says
+    how many messages the outage lost), each named by its key in the fleet's scenario
+    (``events.2``, ``vehicles.1.events.0``: ``tracker.sim.fleet_events``). ``coordination``:
+    the control samples flown (``fleet.CoordinationSample``)."""
+    from tracker.sim.fleet_events import event_labels, link_gate, lost_during
+
+    scn = fleet.scenario
+    for i, (v, view) in enumerate(zip(fleet.vehicles, views, strict=True)):
+        faults = v.built.faults
+        labels = event_labels(scn, i)
+        for tr in faults.transitions if faults is not None else ():
+            view.event(tr.t_s, "warning", f"{labels[tr.index]} {tr.text}", name="fault")
+    gate = link_gate(scn, fleet.ids) if coordination else None
+    if gate is None:
+        return
+    n_c, dt = scn.rates.ticks_per_control, scn.rates.dt_s
+    flown = min(scn.n_ticks, len(coordination) * n_c)
+    lost = np.array([c.lost_link for c in coordination])
+    for s in gate.plan:
+        text = s.event.describe()
+        if s.start_tick < flown:
+            writer.event(s.start_tick * dt, "warning", f"events.{s.index} starts: {text}", "fault")
+        if s.end_tick <= flown:
+            n = lost_during(s, n_c, lost)
+            line = f"events.{s.index} ends: {text}: {n} messages lost to the outage"
+            writer.event(s.end_tick * dt, "warning", line, "fault")

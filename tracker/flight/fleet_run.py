@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from tracker.flight import signals
-from tracker.flight.events import log_analysis, log_setup, saturation_names
+from tracker.flight.events import log_analysis, log_fleet_faults, log_setup, saturation_names
 from tracker.flight.fleet_summary import FleetSummary, VehicleSummary
 from tracker.flight.outdir import check_out_dir, prepare_out_dir
 from tracker.flight.run import EXIT_FAILED, EXIT_OK, Progress, RunResult
@@ -230,6 +230,7 @@ def _fleet_metrics(fleet: Fleet, vehicles: list[VehicleSummary], cols, obs) -> F
         n.lost if n else 0,
         verdict,
         reason,
+        n.lost_link if n else 0,
     )
 
 
@@ -286,6 +287,7 @@ def _run(scn, fleet: Fleet, out: Path | None, progress, keep_samples, wall0) -> 
     unwritten: list[str] = []
     fault = None
     if obs.logger is not None:
+        log_fleet_faults(fleet, obs.views, obs.logger.writer, obs.coord.samples)
         if fm is not None:
             level = "info" if fm.verdict == "coordinated" else "warning"
             t_end = obs.coord.samples[-1].t_s

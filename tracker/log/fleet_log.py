@@ -56,7 +56,8 @@ class VehicleLog(McapLogger):
         self._parent._put(framed)
 
     def event(self, t_s: float, level: str, message: str, name: str = "") -> None:
-        self._parent.event(t_s, level, message, name=name or self.id)
+        """Named by the vehicle's id (``<id>/<name>`` for a named one: ``uav2/fault``)."""
+        self._parent.event(t_s, level, message, name=f"{self.id}/{name}" if name else self.id)
 
     def metadata(self, name: str, data: dict[str, str]) -> None:
         self._parent.metadata(f"{self.id}/{name}", data)

@@ -185,6 +185,12 @@ def _own_topic(topic: str, vehicle: str | None) -> str | None:
     return topic if topic == "/events" else None
 
 
+def _own_event(name: str, vehicle: str) -> bool:
+    """Whether a fleet's /events message is ``vehicle``'s: named by its id (``uav2``,
+    ``uav2/fault``) or the fleet's (``uavtrack``, ``fault``: a link outage)."""
+    return name in (vehicle, "uavtrack", "fault") or name.startswith(f"{vehicle}/")
+
+
 def read_log(source: Path | bytes, label: str | None = None, vehicle: str | None = None) -> RunLog:
     """Read a uavtrack MCAP (a path, or the bytes of one held in memory; of a fleet:
     ``vehicle``'s topics, named as a single flight's); UserError (one line) if it is not MCAP,
@@ -216,7 +222,7 @@ def read_log(source: Path | bytes, label: str | None = None, vehicle: str | None
         except Exception:  # noqa: BLE001  (protobuf DecodeError: a damaged payload)
             undecodable += 1
             continue
-        if cls is Log and vehicle and msg.name not in (vehicle, "uavtrack"):
+        if cls is Log and vehicle and not _own_event(msg.name, vehicle):
             continue  # another vehicle's
         topic = topics.get(name)
         if topic is None:

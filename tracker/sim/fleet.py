@@ -29,6 +29,7 @@ from tracker.coordination.virtual_time import VirtualTime
 from tracker.messages import ReferencePose
 from tracker.reference.sampled import SampledReference
 from tracker.sim.build import Built, build
+from tracker.sim.fleet_events import link_gate
 from tracker.sim.fleet_scenario import fleet_seeds, vehicle_scenarios
 from tracker.sim.loop import Diverged, Observer, autopilot_command, fly_ticks, tracker_sample
 from tracker.sim.scenario import Scenario
@@ -84,6 +85,7 @@ def build_fleet(scn: Scenario) -> Fleet:
         round(c.delay_s * sim_hz),
         c.loss,
         np.random.default_rng(net_seed),
+        link_gate(scn, ids),  # the link events' outages (None: none)
     )
     vt = VirtualTime(
         a,
@@ -111,6 +113,7 @@ class CoordinationSample:
     delivered: int
     lost: int
     alive: np.ndarray  # the vehicles still flying
+    lost_link: int = 0  # of ``lost``: to link outages (tracker.sim.fleet_events)
 
 
 class _Flying:
@@ -266,4 +269,5 @@ def _sample(t_s, gamma, rate, lag, alive, net) -> CoordinationSample:
         c.delivered if c else 0,
         c.lost if c else 0,
         alive,
+        c.lost_link if c else 0,
     )

@@ -97,6 +97,7 @@ class FleetMetrics:
     messages_lost: int
     verdict: str
     reason: str
+    messages_lost_link: int = 0  # of messages_lost: to link outages (tracker.sim.fleet_events)
 
     def as_dict(self) -> dict:
         d = asdict(self)

@@ -1,9 +1,9 @@
 """A fleet scenario as one single-vehicle scenario per vehicle.
 
-Vehicle i flies the top level with its own keys merged in (``tracker.sim.fleet_sections``),
-named ``<scenario>/<id>``, with its own seed: child i of ``SeedSequence(seed).spawn(n + 1)``
-(child n seeds the network's losses), so each vehicle has its own noise and turbulence
-streams and the same seed gives the same fleet.
+Vehicle i flies the top level with its own keys merged in (``tracker.sim.fleet_sections``;
+its events: ``tracker.sim.fleet_events``), named ``<scenario>/<id>``, with its own seed:
+child i of ``SeedSequence(seed).spawn(n + 1)`` (child n seeds the network's losses), so each
+vehicle has its own noise and turbulence streams and the same seed gives the same fleet.
 """
 
 from __future__ import annotations
@@ -12,6 +12,7 @@ import numpy as np
 from pydantic import ValidationError
 
 from tracker.config import first_error
+from tracker.sim.fleet_events import check_fleet_events, vehicle_events
 from tracker.sim.kinds import aircraft_kind
 
 SEED_BITS = 53  # a scenario seed is at most 2**53 (exact in JSON)
@@ -41,7 +42,9 @@ def _raw_vehicle(scn, i: int, seed: int) -> dict:
     for section in ("initial", "trajectory"):  # a whole section: never half from the top
         if section in over:
             base.pop(section, None)
+    own = over.pop("events", [])
     raw = _merge(base, over)
+    raw["events"] = vehicle_events(base.get("events", []), own)
     kind = aircraft_kind(over["aircraft"]) if "aircraft" in over else None
     if kind is not None and kind.load_profile is None and "profile" not in over:
         raw.pop("profile", None)  # the top level's profile does not apply to a kind flying none
@@ -66,6 +69,7 @@ def check_vehicles(scn) -> None:
     from tracker.sim.fleet_sections import check_fleet
 
     check_fleet(scn.vehicles, scn.coordination, scn.sim_hz)
+    check_fleet_events(scn)
     try:
         scns = vehicle_scenarios(scn)
     except ValidationError as exc:

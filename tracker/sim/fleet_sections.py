@@ -3,8 +3,9 @@
 Each vehicle has an ``id`` and may give its own ``aircraft``, ``profile``, ``altitude_m``,
 ``initial``, ``trajectory``, ``tracker`` and ``navigation``; anything it does not give comes
 from the scenario's top level (a section it gives is merged key by key into the top level's:
-``tracker: {gains: ...}`` keeps the top level's law). ``tracker.sim.fleet_scenario`` turns a
-fleet scenario into one single-vehicle scenario per vehicle.
+``tracker: {gains: ...}`` keeps the top level's law). A vehicle's ``events`` are added to the
+top level's, not put in their place (``tracker.sim.fleet_events``). ``tracker.sim.fleet_scenario``
+turns a fleet scenario into one single-vehicle scenario per vehicle.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from typing import Literal
 from pydantic import BaseModel, Field, field_validator, model_serializer
 
 from tracker.config import Frozen
+from tracker.sim.faults import MAX_EVENTS, EventSpec
 from tracker.sim.mission_spec import TrajectorySpec
 from tracker.sim.nav_sections import NavigationSpec
 from tracker.sim.sections import ALTITUDE_MAX_M, MAX_RATE_HZ, InitialSpec, TrackerSpec
@@ -31,22 +33,30 @@ class VehicleSpec(Frozen):
     trajectory: TrajectorySpec | None = None
     tracker: TrackerSpec | None = None
     navigation: NavigationSpec | None = None
+    # this vehicle's own timed events, flown after the top level's (tracker.sim.fleet_events)
+    events: tuple[EventSpec, ...] | None = Field(None, max_length=MAX_EVENTS)
 
     def overrides(self) -> dict:
         """The keys this vehicle gives, as the raw mapping it was written with (a section's
         keys it did not give are not there: they come from the top level)."""
         out = {}
         for k in sorted(self.model_fields_set - {"id"}, key=list(type(self).model_fields).index):
-            v = getattr(self, k)
-            out[k] = (
-                v.model_dump(mode="json", exclude_unset=True) if isinstance(v, BaseModel) else v
-            )
+            out[k] = _as_written(getattr(self, k))
         return out
 
     @model_serializer(mode="plain")
     def _as_given(self) -> dict:
         """Dumped as written, so that a resolved scenario loads back into the same fleet."""
         return {"id": self.id, **self.overrides()}
+
+
+def _as_written(v):
+    """A section (or a list of them, ``events``) as the raw mapping it was written with."""
+    if isinstance(v, BaseModel):
+        return v.model_dump(mode="json", exclude_unset=True)
+    if isinstance(v, tuple) and all(isinstance(x, BaseModel) for x in v):
+        return [_as_written(x) for x in v]
+    return v
 
 
 class CoordinationSpec(Frozen):

@@ -172,7 +172,8 @@ class Scenario(Frozen):
         (default values pass, so a resolved scenario loads again)."""
         kind = aircraft_kind(self.aircraft)
         own = kind.load_profile is not None and AUTOPILOTS.get(self.autopilot).own_autopilot
-        check_events(self.events, self.duration_s, kind.faults, self.aircraft, own)
+        if self.vehicles is None:  # a fleet's: against every vehicle (tracker.sim.fleet_events)
+            check_events(self.events, self.duration_s, kind.faults, self.aircraft, own)
         for key, needs in KIND_KEYS.items():
             if key not in kind.acts_on and self._given(key):
                 raise ValueError(
