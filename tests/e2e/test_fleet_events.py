@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from tests.helpers.cli import assert_bad_input, cli_here
-from tests.helpers.fleet import FLEET, fleet
+from tests.helpers.fleet import FLEET, circles, fleet
 from tracker.errors import FlightError
 from tracker.sim.fleet import build_fleet, fly_fleet
 
@@ -129,24 +129,7 @@ def test_given_a_stuck_aileron_on_one_jsbsim_vehicle_then_it_acts_there_and_nowh
     uav1 and uav3 fly on, bit for bit their flights without it."""
     import tracker
 
-    circle = {"segments": [{"duration_s": 25, "v_r_mps": 25.0, "omega_r_radps": 0.05}]}
-    raw = {
-        "aircraft": "aerosonde",
-        "duration_s": 25,
-        "seed": 3,
-        "t_settle_s": 5,
-        "tracker": {"gains": "auto", "fc_hz": 5, "turn_rate_feedforward": True},
-        "initial": {"tracking_error": {"x_e_m": 0.0}},
-        "trajectory": {"start": {"psi_deg": 0.0}, **circle},
-        "vehicles": [
-            {"id": "uav1"},
-            {"id": "uav2", "trajectory": {"start": {"x_m": 2000.0, "psi_deg": 0.0}, **circle}},
-            {"id": "uav3", "trajectory": {"start": {"x_m": 4000.0, "psi_deg": 0.0}, **circle}},
-        ],
-    }
-    stuck = {"at_s": 5.0, "actuator": {"surface": "aileron", "mode": "stuck"}}
-    faulted = json.loads(json.dumps(raw))
-    faulted["vehicles"][1]["events"] = [stuck]
+    faulted, raw = circles(stuck=True), circles()
     with pytest.raises(FlightError) as caught:  # uav2 rolls past the guard's bank: it alone
         tracker.fly(faulted, out=tmp_path / "faulted")
     a = caught.value.flight

@@ -1,5 +1,7 @@
 """A small kinematic fleet for the fleet tests: three vehicles on parallel lines, the middle
-one 300 m behind its reference, coordinated over a lossy, delayed network."""
+one 300 m behind its reference, coordinated over a lossy, delayed network; and three
+aerosondes on circles, uncoordinated (``CIRCLES``), with uav2's aileron stuck at t = 5 s
+(``STUCK``: it rolls past the guard's bank some 19 s later)."""
 
 from __future__ import annotations
 
@@ -53,3 +55,29 @@ def fly(changes=None, out=None):
 
 def spread(res) -> float:
     return res.summary.fleet.arrival_spread_s
+
+
+CIRCLE = {"segments": [{"duration_s": 25, "v_r_mps": 25.0, "omega_r_radps": 0.05}]}
+CIRCLES = {
+    "aircraft": "aerosonde",
+    "duration_s": 25,
+    "seed": 3,
+    "t_settle_s": 5,
+    "tracker": {"gains": "auto", "fc_hz": 5, "turn_rate_feedforward": True},
+    "initial": {"tracking_error": {"x_e_m": 0.0}},
+    "trajectory": {"start": {"psi_deg": 0.0}, **CIRCLE},
+    "vehicles": [
+        {"id": "uav1"},
+        {"id": "uav2", "trajectory": {"start": {"x_m": 2000.0, "psi_deg": 0.0}, **CIRCLE}},
+        {"id": "uav3", "trajectory": {"start": {"x_m": 4000.0, "psi_deg": 0.0}, **CIRCLE}},
+    ],
+}
+STUCK = {"at_s": 5.0, "actuator": {"surface": "aileron", "mode": "stuck"}}
+
+
+def circles(stuck: bool = False) -> dict:
+    """``CIRCLES`` as a raw mapping, with ``STUCK`` on uav2 when asked."""
+    raw = copy.deepcopy(CIRCLES)
+    if stuck:
+        raw["vehicles"][1]["events"] = [dict(STUCK)]
+    return raw

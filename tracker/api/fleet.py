@@ -2,13 +2,14 @@
 ``FleetFlight``: the fleet's summary (summary.json, as a mapping), each vehicle's flight
 (``flight.vehicles["uav1"].topic("/aircraft/state")``: the vehicle's own topics, named as a
 single flight's) and the ``/coordination`` topic. A fleet's log is always a file (one
-writer process for the fleet): without ``out`` it is flown into a temporary folder, read into
-memory, and the folder removed."""
+writer process for the fleet): with ``out`` its topics are read from it at the first look at
+them; without, it is flown into a temporary folder, read into memory, and the folder removed."""
 
 from __future__ import annotations
 
 import json
 import tempfile
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -27,9 +28,21 @@ class VehicleFlight(Flight):
     """One vehicle of a fleet: its topics (``topic``, ``to_pandas``) and its record of the
     fleet's summary.json (``record``: status, tracking, metrics, arrival, law, gains)."""
 
-    def __init__(self, record: dict, log: RunLog | None, out: Path | None):
+    def __init__(self, record: dict, log: RunLog | None, out: Path | None, load=None):
+        self._load = load  # () -> RunLog: the log read at the first look at a topic
         super().__init__(None, log, out)
         self.record = record
+
+    @property
+    def _log(self) -> RunLog | None:
+        if self._load is not None:
+            load, self._load = self._load, None
+            self._read = read_only(load())
+        return self._read
+
+    @_log.setter
+    def _log(self, log: RunLog | None) -> None:
+        self._read = log
 
     def __repr__(self) -> str:
         return f"VehicleFlight({self.record['id']!r}, tracking={self.tracking!r})"
@@ -50,10 +63,20 @@ class VehicleFlight(Flight):
 class FleetFlight:
     """A fleet's flight (module docstring)."""
 
-    def __init__(self, summary: dict, vehicles: dict[str, VehicleFlight], coordination, out):
+    def __init__(
+        self,
+        summary: dict,
+        vehicles: dict[str, VehicleFlight],
+        coordination,
+        out,
+        unwritten: tuple[str, ...] = (),
+        fault: str | None = None,
+    ):
         self.summary = summary  # summary.json's mapping
         self.vehicles = vehicles
         self.out = out  # the run's folder (None: flown in a temporary one, now removed)
+        self.unwritten = unwritten  # what the flight could not write, one phrase each
+        self.fault = fault  # "log writer" | "output folder": the machinery failed, not the flight
         self._coordination = coordination
 
     def __repr__(self) -> str:
@@ -74,16 +97,35 @@ class FleetFlight:
         separation, messages)."""
         return dict(self.summary["fleet"] or {})
 
+    def text(self) -> str:
+        """The table ``uavtrack-sim`` prints after a fleet flight: a row per vehicle, then the
+        fleet's arrival spread, coordination error, separation, messages and verdict."""
+        from tracker.flight.fleet_summary import fleet_text
+
+        return fleet_text(self.summary)
+
     def topic(self, name: str) -> dict[str, np.ndarray]:
         """``/coordination`` (t_s first); a vehicle's topics are its ``vehicles[id].topic``."""
         if name != "/coordination":
             raise KeyError(f"no fleet topic {name!r}: the fleet has /coordination; a vehicle's "
                            f"topics are flight.vehicles[ID].topic(...)")  # fmt: skip
+        if callable(self._coordination):  # read at the first look
+            self._coordination = self._coordination()
         return dict(self._coordination)
 
 
+def read_only(log: RunLog) -> RunLog:
+    """The log with every column read-only (as a ``Flight``'s)."""
+    for cols in log.topics.values():
+        for a in cols.values():
+            a.flags.writeable = False
+    return log
+
+
 def read_fleet(out: Path, summary: dict | None = None, keep_out: bool = True) -> FleetFlight:
-    """The FleetFlight of a fleet's folder (run.mcap and summary.json)."""
+    """The FleetFlight of a fleet's folder (run.mcap and summary.json). With ``keep_out`` (the
+    folder stays) each vehicle's topics and /coordination are read from run.mcap at the first
+    look at them (a flight from the command line reads none); else at once."""
     out = Path(out)
     if summary is None:
         try:
@@ -91,12 +133,20 @@ def read_fleet(out: Path, summary: dict | None = None, keep_out: bool = True) ->
         except (OSError, ValueError) as exc:
             raise UserError(f"{out / SUMMARY_FILE}: cannot read ({exc})") from None
     log = out / LOG_FILE
+    fields = [f.name for f in topic_classes(("/coordination",))["/coordination"].DESCRIPTOR.fields]
+
+    def coordination():
+        return columns(log, "/coordination", fields)
+
     vehicles = {}
     for rec in summary["vehicles"]:
         vid = rec["id"]
-        vehicles[vid] = VehicleFlight(rec, read_log(log, f"{out.name}/{vid}", vehicle=vid), out)
-    fields = [f.name for f in topic_classes(("/coordination",))["/coordination"].DESCRIPTOR.fields]
-    coord = columns(log, "/coordination", fields)
+        load = partial(read_log, log, f"{out.name}/{vid}", vehicle=vid)
+        if keep_out:
+            vehicles[vid] = VehicleFlight(rec, None, out, load)
+        else:
+            vehicles[vid] = VehicleFlight(rec, load(), None)
+    coord = coordination if keep_out else coordination()
     return FleetFlight(summary, vehicles, coord, out if keep_out else None)
 
 
@@ -109,7 +159,12 @@ def fly_fleet(scenario, out: Path | None, progress: bool, force: bool) -> FleetF
         where = out if out is not None else Path(tmp) / "fleet"
         res = run_scenario(scenario, where, progress=progress, figure=False, force=force)
         summary = json.loads(json.dumps(res.summary.to_dict(), default=float))  # as the file's
-        flight = read_fleet(where, summary, keep_out=out is not None)
+        try:
+            flight = read_fleet(where, summary, keep_out=out is not None)
+        except UserError:  # nothing readable (the writer died at once): the summary still is
+            none = {r["id"]: VehicleFlight(r, None, out) for r in summary["vehicles"]}
+            flight = FleetFlight(summary, none, {}, out)
+        flight.unwritten, flight.fault = tuple(res.unwritten), res.fault
     if res.status != "completed" or res.unwritten:
         lost = f"; not written: {', '.join(res.unwritten)}" if res.unwritten else ""
         status = res.status if res.status != "completed" else "error"

@@ -56,17 +56,24 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
 
 def _run_fleet(args: argparse.Namespace, scn, out: Path) -> int:
-    """A fleet scenario (``vehicles:``): its table has one row per vehicle."""
-    from tracker.flight.run import run_scenario
+    """A fleet scenario (``vehicles:``), flown by ``tracker.fly`` as a single flight is: its
+    table has one row per vehicle."""
+    from tracker.api.flight import fly
 
-    res = run_scenario(scn, out, progress=not args.quiet, force=args.force)
+    try:
+        flight = fly(scn, out=out, progress=not args.quiet, force=args.force)
+        status = ExitStatus.OK
+    except FlightError as exc:  # it flew, and did not end as asked: its table still prints
+        flight, status = exc.flight, exc.exit_status
     if not args.quiet:
-        say(res.summary.text(), sys.stdout)
-    if res.unwritten or res.fault:  # the log or the folder failed: one line, whatever --quiet
-        lost = f"; not written: {', '.join(res.unwritten)}" if res.unwritten else ""
-        what = res.summary.reason or f"the flight {res.status}, but not all its files were written"
+        say(flight.text(), sys.stdout)
+    if flight.unwritten or flight.fault:  # the log or the folder failed: one line, whatever --quiet
+        lost = f"; not written: {', '.join(flight.unwritten)}" if flight.unwritten else ""
+        what = flight.summary["reason"] or (
+            f"the flight {flight.status}, but not all its files were written"
+        )
         say(f"uavtrack-sim: error: {what}{lost}", sys.stderr)
-    return res.exit_code
+    return status
 
 
 def say(text: str, stream) -> None:

@@ -192,11 +192,12 @@ def _vehicles(fleet: Fleet, obs: _Observed) -> tuple[list[VehicleSummary], list[
 
 def fleet_positions(cols: list[dict], t_s: np.ndarray) -> np.ndarray:
     """(samples, vehicles, 3) true positions north, east, up at the control times ``t_s``
-    (NaN after a vehicle's flight ended)."""
+    (NaN after a vehicle's flight ended; a sample a vehicle took after the fleet's last, when
+    a signal stopped the fleet between two vehicles, left out)."""
     pos = np.full((t_s.size, len(cols), 3), np.nan)
     for j, c in enumerate(cols):
-        m = c["t_s"].size
-        pos[:m, j] = np.column_stack([c["x_m"], c["y_m"], c["altitude_m"]])
+        m = min(c["t_s"].size, t_s.size)
+        pos[:m, j] = np.column_stack([c["x_m"][:m], c["y_m"][:m], c["altitude_m"][:m]])
     return pos
 
 

@@ -109,50 +109,51 @@ class FleetSummary:
         """Whole or not at all (a temporary name, then renamed), as a flight's summary."""
         write_json_whole(path, self.to_dict())
 
-    def rows(self) -> list[tuple[str, ...]]:
-        """The table printed after a fleet flight: one row per vehicle."""
-        out = [("vehicle", "status", "tracking", "arrival", "rms path", "rms pos", "max pos")]
-        for v in self.vehicles:
-            m = v.metrics
-            arr = "never" if v.arrival_s is None else f"{v.arrival_s:.2f} s"
-            out.append(
-                (
-                    v.id,
-                    v.status,
-                    v.tracking or "-",
-                    arr,
-                    f"{m.rms_path_err_m:.2f} m" if m else "-",
-                    f"{m.rms_pos_err_m:.2f} m" if m else "-",
-                    f"{m.max_pos_err_m:.2f} m" if m else "-",
-                )
-            )
-        return out
 
-    def text(self) -> str:
-        rows = self.rows()
-        widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
-        lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
-        f = self.fleet
-        if f is not None:
-            spread = "-" if f.arrival_spread_s is None else f"{f.arrival_spread_s:.2f} s"
-            sep = (
-                "-"
-                if f.min_separation_m is None
-                else (
-                    f"{f.min_separation_m:.1f} m ({'/'.join(f.min_separation_pair)} at "
-                    f"{f.min_separation_t_s:.1f} s)"
-                )
+def fleet_rows(summary: dict) -> list[tuple[str, ...]]:
+    """One row per vehicle of a fleet's summary.json mapping (its heading first)."""
+    out = [("vehicle", "status", "tracking", "arrival", "rms path", "rms pos", "max pos")]
+    for v in summary["vehicles"]:
+        m = v["metrics"]
+        arr = "never" if v["arrival_s"] is None else f"{v['arrival_s']:.2f} s"
+        out.append(
+            (
+                v["id"],
+                v["status"],
+                v["tracking"] or "-",
+                arr,
+                f"{m['rms_path_err_m']:.2f} m" if m else "-",
+                f"{m['rms_pos_err_m']:.2f} m" if m else "-",
+                f"{m['max_pos_err_m']:.2f} m" if m else "-",
             )
-            lines += [
-                f"arrival spread {spread}; coordination error rms {f.coordination_rms_s:.3f} s, "
-                f"max {f.coordination_max_s:.3f} s; min separation {sep}",
-                f"messages sent {f.messages_sent}, delivered {f.messages_delivered}, lost "
-                f"{f.messages_lost}; wall time {self.wall_time_s:.2f} s",
-                f"fleet: {f.verdict.upper()} ({f.reason})",
-            ]
-        return "\n".join(
-            [f"{self.scenario} (seed {self.seed}, {self.coordination['kind']})"] + lines
         )
+    return out
+
+
+def fleet_text(summary: dict) -> str:
+    """The table printed after a fleet flight, from its summary.json mapping: a row per
+    vehicle, then the fleet's arrival spread, coordination error, separation, messages and
+    verdict."""
+    rows = fleet_rows(summary)
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) for r in rows]
+    f = summary["fleet"]
+    if f is not None:
+        spread = "-" if f["arrival_spread_s"] is None else f"{f['arrival_spread_s']:.2f} s"
+        sep = "-"
+        if f["min_separation_m"] is not None:
+            pair = "/".join(f["min_separation_pair"] or ())
+            sep = f"{f['min_separation_m']:.1f} m ({pair} at {f['min_separation_t_s']:.1f} s)"
+        link = f" ({f['messages_lost_link']} to link outages)" if f["messages_lost_link"] else ""
+        lines += [
+            f"arrival spread {spread}; coordination error rms {f['coordination_rms_s']:.3f} s, "
+            f"max {f['coordination_max_s']:.3f} s; min separation {sep}",
+            f"messages sent {f['messages_sent']}, delivered {f['messages_delivered']}, lost "
+            f"{f['messages_lost']}{link}; wall time {summary['wall_time_s']:.2f} s",
+            f"fleet: {f['verdict'].upper()} ({f['reason']})",
+        ]
+    head = f"{summary['scenario']} (seed {summary['seed']}, {summary['coordination']['kind']})"
+    return "\n".join([head] + lines)
 
 
 WORST = ("rms_pos_err_m", "max_pos_err_m", "rms_path_err_m", "max_path_err_m", "rms_along_err_m")
