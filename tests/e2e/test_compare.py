@@ -47,7 +47,10 @@ def test_every_registered_law_flies_the_same_runs_and_gets_one_row(compared):
     for law in LAWS:
         rows = Results(compared / law / "results.sqlite").rows()
         assert [r["status"] for r in rows] == ["completed", "completed"]
-        # the same seed and the same dispersed initial error for run i of every law
+        # the same seed and the same dispersed initial error for run i of every law; each
+        # row carries its law (the variant compared)
+        assert all(r["params"].pop("compared") == "tracker.law" for r in rows)
+        assert all(r["params"].pop("tracker.law") == law for r in rows)
         p = [r["params"] for r in rows]
         params = params or p
         assert p == params

@@ -1,6 +1,7 @@
-"""``tracker.batch`` and ``tracker.compare``: Monte-Carlo runs of a scenario, and several laws
-on the same runs, into the same results.sqlite as ``uavtrack-sim batch`` and ``compare``
-(resumable: the same call flies only what is missing)."""
+"""``tracker.batch`` and ``tracker.compare``: Monte-Carlo runs of a scenario, and the values of
+one key (the laws, ``coordination.kind``, ...) on the same runs, into the same results.sqlite
+as ``uavtrack-sim batch`` and ``compare`` (resumable: the same call flies only what is
+missing)."""
 
 from __future__ import annotations
 
@@ -12,9 +13,11 @@ from typing import TYPE_CHECKING, Any
 
 from tracker.api.scenarios import Overrides, ScenarioSource, existing_file
 from tracker.api.summary import pandas_module
-from tracker.batch.compare import check_laws, registered_laws, run_compare
+from tracker.batch.compare import run_compare
 from tracker.batch.report import load_rows
 from tracker.batch.runner import run_batch
+from tracker.batch.variants import Variants, key_variants, law_variants, registered_laws
+from tracker.errors import UserError
 from tracker.sim.scenario import Scenario
 
 if TYPE_CHECKING:
@@ -116,27 +119,52 @@ def batch(
 
 @dataclass(frozen=True)
 class Comparison:
-    """A compare folder: one batch per law (``batch(law)``), the table (compare.json), the
-    figure (compare.png) and the Rerun recording of run 0 of every law (compare.rrd)."""
+    """A compare folder: one batch per variant (``batch(name)``), the table (compare.json),
+    the figure (compare.png) and the Rerun recording of run 0 of every variant (compare.rrd).
+    ``key`` is the scenario key compared (``tracker.law`` for the laws), ``variants`` the
+    variants' names (their folders), ``values`` the key's values."""
 
     out: Path
-    laws: tuple[str, ...]
+    key: str
+    variants: tuple[str, ...]
+    values: tuple
     table: dict
     figure: Path
     recording: Path
 
-    def batch(self, law: str) -> Batch:
-        if law not in self.laws:
-            raise KeyError(f"no law {law!r} in this comparison; laws: {', '.join(self.laws)}")
-        return Batch(self.out / law, {})
+    @property
+    def laws(self) -> tuple[str, ...]:
+        """The laws compared (empty when the key is another)."""
+        return self.variants if self.key == "tracker.law" else ()
+
+    def batch(self, name: str) -> Batch:
+        if name not in self.variants:
+            raise KeyError(f"no variant {name!r} in this comparison; {', '.join(self.variants)}")
+        return Batch(self.out / name, {})
 
     def to_pandas(self) -> pandas.DataFrame:
-        """One row per (law, run): law, then the columns of ``Batch.to_pandas``."""
+        """One row per (variant, run): ``variant`` (its name; ``law`` too for the laws), then
+        the columns of ``Batch.to_pandas`` (the key among its parameters, with its value)."""
         pd = pandas_module()
-        recs = [
-            r for law in self.laws for r in _frame_rows(load_rows(self.out / law), {"law": law})
-        ]
+        recs = []
+        for name in self.variants:
+            first = {"variant": name} | ({"law": name} if self.laws else {})
+            recs += _frame_rows(load_rows(self.out / name), first)
         return pd.DataFrame(recs)
+
+
+def _variants(laws, over) -> Variants:
+    if laws is not None and over is not None:
+        raise UserError("laws and over: compare the laws or another key's values, not both")
+    if over is None:
+        return law_variants(list(laws)) if laws is not None else law_variants(registered_laws())
+    pairs = list(over.items()) if isinstance(over, Mapping) else [tuple(over)]
+    if len(pairs) != 1:
+        raise UserError("over: one key and its values, e.g. {'coordination.kind': ['none', ...]}")
+    key, values = pairs[0]
+    if isinstance(values, str) or not isinstance(values, Iterable):
+        raise UserError(f"over: {key}'s values are a list, e.g. ['none', 'virtual_time']")
+    return key_variants(key, list(values))
 
 
 def compare(
@@ -144,26 +172,30 @@ def compare(
     *,
     out: str | Path,
     laws: Sequence[str] | None = None,
+    over: Mapping[str, Sequence] | tuple[str, Sequence] | Variants | None = None,
     runs: int | None = None,
     jobs: int | None = None,
     seed: int | None = None,
     overrides: Overrides | None = None,
     progress: bool = False,
 ) -> Comparison:
-    """Fly (or resume) every law of ``laws`` (default: every registered one) on the same runs
-    of ``scn`` in ``out`` (``out/<law>/results.sqlite``): run i of every law draws the same
-    dispersions and noise seed. ``overrides`` apply after the law (``tracker.law.speed_loop``
-    reaches every law's own parameter). UserError for an unknown law ("did you mean ...?")."""
-    names = check_laws(list(laws)) if laws is not None else registered_laws()
+    """Fly (or resume) every variant on the same runs of ``scn`` in ``out``
+    (``out/<name>/results.sqlite``): the laws of ``laws`` (default: every registered one), or
+    the values of one key, ``over={"coordination.kind": ["none", "virtual_time"]}``. Run i of
+    every variant draws the same dispersions and noise seed. ``overrides`` apply after the
+    variant (``tracker.law.speed_loop`` reaches every law's own parameter). UserError for an
+    unknown law ("did you mean ...?"), a value that cannot name a folder, or a bad key."""
+    variants = over if isinstance(over, Variants) else _variants(laws, over)
     where = Path(out)
     table, png, rrd = run_compare(
         _source(scn),
         where,
-        names,
+        variants,
         runs=runs,
         seed=seed,
         jobs=_jobs(jobs),
         overrides=_pairs(overrides),
         progress=progress,
     )
-    return Comparison(where, tuple(names), table, png, rrd)
+    values = tuple(v.value for v in variants.items)
+    return Comparison(where, variants.key, tuple(variants.names), values, table, png, rrd)

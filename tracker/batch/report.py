@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from tracker.batch.results import Results
-from tracker.batch.rows import finite, metric, verdict
+from tracker.batch.rows import FLEET_VERDICTS, finite, is_fleet, metric, verdict
 from tracker.batch.sweep import print_sweep, sweep_figure, sweep_table, swept_parameter
 from tracker.errors import UserError
 from tracker.sim.verdict import CONVERGED, VERDICTS
@@ -48,10 +48,28 @@ def load_rows(out: Path) -> list[dict]:
     return Results.open_read_only(db).rows()
 
 
+FLEET_METRICS = (  # a fleet's row: the fleet's metrics, and its vehicles' worst errors
+    "arrival_spread_s",
+    "coordination_rms_s",
+    "coordination_max_s",
+    "min_separation_m",
+    "messages_lost",
+    "messages_lost_link",
+    "rms_pos_err_m",
+    "max_pos_err_m",
+    "rms_path_err_m",
+    "max_path_err_m",
+    "rms_along_err_m",
+)
+
+
 def summarise(rows: list[dict]) -> dict:
+    """Percentiles of each metric (a fleet's: ``FLEET_METRICS``), runs per verdict (a fleet's:
+    coordinated, not_coordinated, lost), failures."""
     ok = [r for r in rows if r["status"] == "completed"]
+    fleet = is_fleet(rows)
     table = {}
-    for m in METRICS:
+    for m in FLEET_METRICS if fleet else METRICS:
         v = np.array([x for r in ok if (x := metric(r, m)) is not None], float)
         table[m] = {
             "n": int(v.size),
@@ -60,7 +78,7 @@ def summarise(rows: list[dict]) -> dict:
             "max": float(v.max()) if v.size else None,
         }
     counts = Counter(verdict(r) for r in rows)
-    tracking = {v: counts.get(v, 0) for v in VERDICTS}
+    tracking = {v: counts.get(v, 0) for v in (FLEET_VERDICTS if fleet else VERDICTS)}
     if counts.get("none"):
         tracking["none"] = counts["none"]
     reasons = Counter(
@@ -70,8 +88,8 @@ def summarise(rows: list[dict]) -> dict:
         "runs": len(rows),
         "completed": len(ok),
         "tracking": tracking,
-        "converged": tracking[CONVERGED],
-        "convergence_rate": tracking[CONVERGED] / len(rows) if rows else 0.0,
+        "converged": tracking.get(CONVERGED, 0),
+        "convergence_rate": tracking.get(CONVERGED, 0) / len(rows) if rows else 0.0,
         "metrics": table,
         "failures": dict(reasons),
         "infrastructure_failures": sum(r.get("failure") == "infrastructure" for r in rows),
@@ -156,6 +174,8 @@ def figures(rows: list[dict], out: Path) -> list[Path]:
 def _error_figure(plt, rows: list[dict], done: list[dict]):
     """Every run's true position error on a log axis, with its Proposition 2 bound."""
     ok = [r for r in rows if r["status"] == "completed" and r.get("series")]
+    if not ok and is_fleet(rows):  # a fleet's rows have no error series: its vehicles do
+        return None
     fig, ax = plt.subplots(figsize=(9, 5))
     top = 1.0
     for r in ok:
@@ -178,10 +198,16 @@ def _error_figure(plt, rows: list[dict], done: list[dict]):
     return fig
 
 
+HISTOGRAMS = ("rms_pos_err_m", "rms_ye_m", "rms_psie_rad")
+FLEET_HISTOGRAMS = ("arrival_spread_s", "coordination_rms_s", "rms_path_err_m")
+
+
 def _histograms(plt, rows: list[dict], done: list[dict]):
-    """The RMS errors of the completed runs."""
+    """The RMS errors of the completed runs (a fleet's: its arrival spread, coordination
+    error and worst rms path error)."""
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
-    for ax, m in zip(axes, ("rms_pos_err_m", "rms_ye_m", "rms_psie_rad"), strict=True):
+    names = FLEET_HISTOGRAMS if is_fleet(rows) else HISTOGRAMS
+    for ax, m in zip(axes, names, strict=True):
         v = [x for r in done if (x := metric(r, m)) is not None]
         if v:
             ax.hist(v, bins=20)
@@ -199,13 +225,14 @@ def _sweep_figure(plt, rows: list[dict], done: list[dict]):
 
 
 def _params_figure(plt, rows: list[dict], done: list[dict]):
-    """RMS position error against each dispersed numeric parameter (None: nothing is)."""
+    """RMS position error against each dispersed numeric parameter (None: nothing is; a
+    compare's variant, the key its params name ``compared``, is not dispersed)."""
     keys = sorted(
         {
             k
             for r in done
             for k, v in (r.get("params") or {}).items()
-            if k != "seed" and finite(v) is not None
+            if k not in ("seed", r["params"].get("compared")) and finite(v) is not None
         }
     )
     if not keys:

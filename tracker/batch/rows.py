@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import math
 
+from tracker.sim.fleet_metrics import COORDINATED, LOST, NOT_COORDINATED
+
 
 def finite(x) -> float | None:
     """``x`` as a float when it is a finite number (not a bool), else None."""
@@ -30,3 +32,11 @@ def verdict(row: dict) -> str:
     if v is None and isinstance(row.get("metrics"), dict):
         v = row["metrics"].get("tracking")
     return v if isinstance(v, str) else "none"
+
+
+FLEET_VERDICTS = (COORDINATED, NOT_COORDINATED, LOST)  # a fleet's row: its fleet verdict
+
+
+def is_fleet(rows: list[dict]) -> bool:
+    """Whether the rows are a fleet's (their metrics count the vehicles)."""
+    return any(isinstance(r.get("metrics"), dict) and "vehicles" in r["metrics"] for r in rows)

@@ -110,8 +110,9 @@ def _cmd_report(args: argparse.Namespace) -> int:
     if not args.dir.strip():
         raise UserError("report: DIR is empty (give a batch folder)")
     out = Path(args.dir)
-    laws = _compare_laws(out / COMPARE_FILE) if (out / COMPARE_FILE).is_file() else None
-    folders = [out / law for law in laws] if laws else [out]
+    table = out / COMPARE_FILE
+    key, names = _compare_variants(table) if table.is_file() else (None, None)
+    folders = [out / name for name in names] if names else [out]
     rows = [load_rows(d) for d in folders]  # read-only; exit 2 unless each is a batch database
     if not args.no_plots:  # refused before the table, not after it
         for d in folders:
@@ -119,12 +120,15 @@ def _cmd_report(args: argparse.Namespace) -> int:
     summaries = [summarise(r) for r in rows]
     if args.json:
         print(
-            json.dumps(dict(zip(laws, summaries, strict=True)) if laws else summaries[0], indent=2)
+            json.dumps(
+                dict(zip(names, summaries, strict=True)) if names else summaries[0], indent=2
+            )
         )
     for i, (d, r, s) in enumerate(zip(folders, rows, summaries, strict=True)):
         if not args.json:
-            if laws:
-                print(f"{'' if i == 0 else chr(10)}law {laws[i]} ({d}):")
+            if names:
+                what = "law" if key == "tracker.law" else key
+                print(f"{'' if i == 0 else chr(10)}{what} {names[i]} ({d}):")
             print_summary(s)
         for p in figures(r, d) if not args.no_plots else ():
             if not args.json:
@@ -132,17 +136,22 @@ def _cmd_report(args: argparse.Namespace) -> int:
     return ExitStatus.OK
 
 
-def _compare_laws(path: Path) -> list[str]:
-    """The laws of a compare folder, in order (its compare.json); UserError if unreadable."""
+def _compare_variants(path: Path) -> tuple[str, list[str]]:
+    """(the key, its variants' names) of a compare folder, in order (its compare.json; a
+    table of the laws only: ``tracker.law`` and its ``laws``); UserError if unreadable."""
     from tracker.errors import UserError
 
     try:
-        laws = json.loads(path.read_text())["laws"]
-    except (OSError, ValueError, KeyError, TypeError) as exc:
+        table = json.loads(path.read_text())
+        names = table.get("variants") or table["laws"]
+        key = table.get("key", "tracker.law")
+    except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
         raise UserError(f"{path}: not a compare table ({type(exc).__name__})") from None
-    if not isinstance(laws, list) or not all(isinstance(x, str) for x in laws):
-        raise UserError(f"{path}: not a compare table (laws is not a list of names)")
-    return laws
+    if not isinstance(names, list) or not all(isinstance(x, str) for x in names):
+        raise UserError(f"{path}: not a compare table (its variants are not a list of names)")
+    if not isinstance(key, str):
+        raise UserError(f"{path}: not a compare table (its key is not a name)")
+    return key, names
 
 
 def add_workers_arguments(p: argparse.ArgumentParser) -> None:
@@ -189,7 +198,7 @@ def add_batch(sub: argparse._SubParsersAction) -> None:
     r = one_line_errors(sub.add_parser("report", help="percentiles and figures of a batch"))
     r.add_argument(
         "dir",
-        help="a batch folder (its results.sqlite) or a compare folder (every law's); required",
+        help="a batch folder (its results.sqlite) or a compare folder (every variant's); required",
     )
     r.add_argument("--json", action="store_true", help="print JSON (default: tables)")
     r.add_argument(

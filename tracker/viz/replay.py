@@ -4,8 +4,8 @@ It reads the log, never the simulator, so any log can be replayed, including one
 a killed run or with a damaged chunk (``tracker.log.scan``: every record that can be read).
 Several runs go into one recording under ``/world/<run>`` and ``/plots/<run>`` so Monte-Carlo
 runs can be overlaid, each flown path in its own colour; a ``compare`` folder gives one run per
-law, labelled by the law. Everything is sent as columns (``rr.send_columns``), not one log call
-per row.
+variant, labelled by it (the law, or the key's value). Everything is sent as columns
+(``rr.send_columns``), not one log call per row.
 
 Viewer frame: ENU (x east, y north, z up), declared with ViewCoordinates; the log's NED
 (x north, y east, z down) is converted here, at the edge.
@@ -263,12 +263,12 @@ def default_rrd(targets: list[Path], found: list[tuple[str, Path]]) -> Path:
 
 
 def compare_logs(folder: Path) -> list[tuple[str, Path]]:
-    """(law, log) of each law of a ``compare`` folder: its run 0, the same seed for all."""
+    """(variant, log) of each variant (law, value) of a ``compare`` folder: its run 0."""
     import json
 
-    laws = json.loads((folder / COMPARE_FILE).read_text())["laws"]
-    found = [(law, folder / law / "logs" / "run_00000" / "run.mcap") for law in laws]
-    found = [(law, p) for law, p in found if p.is_file()]
+    names = (t := json.loads((folder / COMPARE_FILE).read_text())).get("variants") or t["laws"]
+    found = [(name, folder / name / "logs" / "run_00000" / "run.mcap") for name in names]
+    found = [(name, p) for name, p in found if p.is_file()]
     if not found:
         raise UserError(f"{folder}: a compare folder without logs of run 0")
     return found
