@@ -18,7 +18,7 @@ import numpy as np
 from tracker.api.flight import Flight
 from tracker.errors import FlightError, UserError
 from tracker.log.reader import columns
-from tracker.log.runlog import RunLog, read_log
+from tracker.log.runlog import read_log
 from tracker.log.sink import topic_classes
 
 LOG_FILE, SUMMARY_FILE = "run.mcap", "summary.json"
@@ -28,21 +28,9 @@ class VehicleFlight(Flight):
     """One vehicle of a fleet: its topics (``topic``, ``to_pandas``) and its record of the
     fleet's summary.json (``record``: status, tracking, metrics, arrival, law, gains)."""
 
-    def __init__(self, record: dict, log: RunLog | None, out: Path | None, load=None):
-        self._load = load  # () -> RunLog: the log read at the first look at a topic
-        super().__init__(None, log, out)
+    def __init__(self, record: dict, log, out: Path | None):
+        super().__init__(None, log, out)  # log: a RunLog, or a function giving it when asked
         self.record = record
-
-    @property
-    def _log(self) -> RunLog | None:
-        if self._load is not None:
-            load, self._load = self._load, None
-            self._read = read_only(load())
-        return self._read
-
-    @_log.setter
-    def _log(self, log: RunLog | None) -> None:
-        self._read = log
 
     def __repr__(self) -> str:
         return f"VehicleFlight({self.record['id']!r}, tracking={self.tracking!r})"
@@ -114,14 +102,6 @@ class FleetFlight:
         return dict(self._coordination)
 
 
-def read_only(log: RunLog) -> RunLog:
-    """The log with every column read-only (as a ``Flight``'s)."""
-    for cols in log.topics.values():
-        for a in cols.values():
-            a.flags.writeable = False
-    return log
-
-
 def read_fleet(out: Path, summary: dict | None = None, keep_out: bool = True) -> FleetFlight:
     """The FleetFlight of a fleet's folder (run.mcap and summary.json). With ``keep_out`` (the
     folder stays) each vehicle's topics and /coordination are read from run.mcap at the first
@@ -142,10 +122,9 @@ def read_fleet(out: Path, summary: dict | None = None, keep_out: bool = True) ->
     for rec in summary["vehicles"]:
         vid = rec["id"]
         load = partial(read_log, log, f"{out.name}/{vid}", vehicle=vid)
-        if keep_out:
-            vehicles[vid] = VehicleFlight(rec, None, out, load)
-        else:
-            vehicles[vid] = VehicleFlight(rec, load(), None)
+        vehicles[vid] = (
+            VehicleFlight(rec, load, out) if keep_out else VehicleFlight(rec, load(), None)
+        )
     coord = coordination if keep_out else coordination()
     return FleetFlight(summary, vehicles, coord, out if keep_out else None)
 
