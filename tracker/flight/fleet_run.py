@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from tracker.flight import signals
-from tracker.flight.events import log_analysis, log_setup, saturation_names
+from tracker.flight.events import log_analysis, log_fleet_faults, log_setup, saturation_names
 from tracker.flight.fleet_summary import FleetSummary, VehicleSummary
 from tracker.flight.outdir import check_out_dir, prepare_out_dir
 from tracker.flight.run import EXIT_FAILED, EXIT_OK, Progress, RunResult
@@ -192,11 +192,12 @@ def _vehicles(fleet: Fleet, obs: _Observed) -> tuple[list[VehicleSummary], list[
 
 def fleet_positions(cols: list[dict], t_s: np.ndarray) -> np.ndarray:
     """(samples, vehicles, 3) true positions north, east, up at the control times ``t_s``
-    (NaN after a vehicle's flight ended)."""
+    (NaN after a vehicle's flight ended; a sample a vehicle took after the fleet's last, when
+    a signal stopped the fleet between two vehicles, left out)."""
     pos = np.full((t_s.size, len(cols), 3), np.nan)
     for j, c in enumerate(cols):
-        m = c["t_s"].size
-        pos[:m, j] = np.column_stack([c["x_m"], c["y_m"], c["altitude_m"]])
+        m = min(c["t_s"].size, t_s.size)
+        pos[:m, j] = np.column_stack([c["x_m"][:m], c["y_m"][:m], c["altitude_m"][:m]])
     return pos
 
 
@@ -230,6 +231,7 @@ def _fleet_metrics(fleet: Fleet, vehicles: list[VehicleSummary], cols, obs) -> F
         n.lost if n else 0,
         verdict,
         reason,
+        n.lost_link if n else 0,
     )
 
 
@@ -286,6 +288,7 @@ def _run(scn, fleet: Fleet, out: Path | None, progress, keep_samples, wall0) -> 
     unwritten: list[str] = []
     fault = None
     if obs.logger is not None:
+        log_fleet_faults(fleet, obs.views, obs.logger.writer, obs.coord.samples)
         if fm is not None:
             level = "info" if fm.verdict == "coordinated" else "warning"
             t_end = obs.coord.samples[-1].t_s
