@@ -63,3 +63,15 @@ def test_a_fleet_in_memory_writes_no_folder(tmp_path, monkeypatch):
     assert flight.out is None and not list(tmp_path.iterdir())
     spread = flight.metrics["arrival_spread_s"]  # None: no vehicle reached its path's end yet
     assert spread is None or spread >= 0
+
+
+def test_a_fleet_read_at_the_first_look_refuses_a_log_replaced_since(tmp_path):
+    out = tmp_path / "f"
+    first = tracker.fly(FLEET, overrides={**SHORT, "seed": 1}, out=out)
+    tracker.fly(FLEET, overrides={**SHORT, "seed": 2}, out=out, force=True)
+    vid = next(iter(first.vehicles))
+    with pytest.raises(tracker.UserError, match="replaced or changed since this flight"):
+        first.vehicles[vid].topic("/tracker")
+    with pytest.raises(tracker.UserError, match="replaced or changed since this flight"):
+        first.topic("/coordination")
+    assert tracker.read_log(out).summary["seed"] == 2

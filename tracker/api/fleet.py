@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from tracker.api.flight import Flight
+from tracker.api.flight import Flight, read_later
 from tracker.errors import FlightError, UserError
 from tracker.log.reader import columns
 from tracker.log.runlog import read_log
@@ -121,11 +121,11 @@ def read_fleet(out: Path, summary: dict | None = None, keep_out: bool = True) ->
     vehicles = {}
     for rec in summary["vehicles"]:
         vid = rec["id"]
-        load = partial(read_log, log, f"{out.name}/{vid}", vehicle=vid)
+        load = read_later(log, partial(read_log, log, f"{out.name}/{vid}", vehicle=vid))
         vehicles[vid] = (
             VehicleFlight(rec, load, out) if keep_out else VehicleFlight(rec, load(), None)
         )
-    coord = coordination if keep_out else coordination()
+    coord = read_later(log, coordination) if keep_out else coordination()
     return FleetFlight(summary, vehicles, coord, out if keep_out else None)
 
 

@@ -14,7 +14,7 @@ import json
 import warnings
 from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 
@@ -30,6 +30,7 @@ if TYPE_CHECKING:
     import pandas
 
 LOG_FILE = "run.mcap"
+T = TypeVar("T")
 
 
 class Flight:
@@ -197,16 +198,10 @@ def _flight_of(res: RunResult) -> Flight:
     """The Flight of a run's result: its summary as summary.json gives it back, its log read
     by the one reader (from the file, or from the bytes held in memory) when first asked for."""
     source = res.log_bytes if res.out_dir is None else res.out_dir / LOG_FILE
-    seen = _fingerprint(source) if isinstance(source, Path) else None
 
     def log() -> RunLog | None:
         if source is None:
             return None
-        if seen is not None and _fingerprint(source) != seen:
-            raise UserError(
-                f"{source}: replaced or changed since this flight wrote it (another run in "
-                "that folder?); tracker.read_log reads what is there now"
-            )
         try:
             return _read_mcap(source)
         except UserError:  # nothing readable (the writer died at once): the summary still is
@@ -215,12 +210,29 @@ def _flight_of(res: RunResult) -> Flight:
     summary = Summary.of(res.summary)
     if res.out_dir is None and summary.log is not None:  # no file: the log was held in memory
         summary.log["file"] = None
-    return Flight(summary, log, res.out_dir, tuple(res.unwritten), res.fault)
+    later = read_later(source, log) if isinstance(source, Path) else log
+    return Flight(summary, later, res.out_dir, tuple(res.unwritten), res.fault)
+
+
+def read_later(path: Path, read: Callable[[], T]) -> Callable[[], T]:
+    """``read``, deferred to when it is called, refusing (UserError) a file at ``path`` that
+    was replaced or changed since now: a flight's log read at the first look is the log that
+    flight wrote, or nothing (another run in the same folder with ``force``)."""
+    seen = _fingerprint(path)
+
+    def later() -> T:
+        if _fingerprint(path) != seen:
+            raise UserError(
+                f"{path}: replaced or changed since this flight wrote it (another run in that "
+                "folder?); tracker.read_log reads what is there now"
+            )
+        return read()
+
+    return later
 
 
 def _fingerprint(path: Path) -> tuple[int, int, int] | None:
-    """(inode, size, mtime) of the file at ``path``, None if there is none: a Flight reading
-    its log late checks that the file is still the one its flight wrote."""
+    """(inode, size, mtime) of the file at ``path``, None if there is none."""
     try:
         st = path.stat()
     except OSError:
