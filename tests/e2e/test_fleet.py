@@ -170,3 +170,17 @@ def test_given_a_vehicle_whose_profile_cannot_load_when_loaded_then_one_line_nam
     p.write_text(json.dumps(raw))
     with pytest.raises(ScenarioError, match=r"vehicles.1 \(uav2\): profile: "):
         load_scenario(p)
+
+
+def test_given_a_vehicle_whose_reference_leaves_the_envelope_when_flown_then_it_is_warned_first(
+    tmp_path,
+):
+    """GIVEN uav2's V_r = 38 m/s (above the kinematic aircraft's 35 m/s), WHEN the fleet flies,
+    THEN its design warning, named by its id, is said before the flight's folder exists; the
+    others' are not."""
+    out, seen = tmp_path / "f", []
+    scn = fleet({"vehicles.1.trajectory.segments": [{"duration_s": 40, "v_r_mps": 38.0}]})
+    run_scenario(scn, out, progress=False, on_warning=lambda x: seen.append((x, out.exists())))
+    said = [x for x, made in seen if not made]
+    assert any(x.startswith("uav2: ") and "V_r = 38 m/s" in x for x in said), seen
+    assert not any("V_r = 38" in x and not x.startswith("uav2: ") for x, _ in seen)

@@ -129,14 +129,17 @@ def read_fleet(out: Path, summary: dict | None = None, keep_out: bool = True) ->
     return FleetFlight(summary, vehicles, coord, out if keep_out else None)
 
 
-def fly_fleet(scenario, out: Path | None, progress: bool, force: bool) -> FleetFlight:
+def fly_fleet(
+    scenario, out: Path | None, progress: bool, force: bool, on_warning=None
+) -> FleetFlight:
     """Fly a fleet scenario (validated) and read it back; FlightError when it did not end as
-    asked (its ``flight`` holds what was recorded)."""
+    asked (its ``flight`` holds what was recorded). ``on_warning``: as ``tracker.fly``'s."""
     from tracker.flight.run import run_scenario
 
     with tempfile.TemporaryDirectory(prefix="uavtrack-fleet-") as tmp:
         where = out if out is not None else Path(tmp) / "fleet"
-        res = run_scenario(scenario, where, progress=progress, figure=False, force=force)
+        res = run_scenario(scenario, where, progress=progress, figure=False, force=force,
+                           on_warning=on_warning)  # fmt: skip
         summary = json.loads(json.dumps(res.summary.to_dict(), default=float))  # as the file's
         try:
             flight = read_fleet(where, summary, keep_out=out is not None)

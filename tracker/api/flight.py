@@ -170,7 +170,7 @@ def fly(
     if scenario.vehicles is not None:  # a fleet: a FleetFlight (tracker.api.fleet)
         from tracker.api.fleet import fly_fleet
 
-        return fly_fleet(scenario, where, progress, force)
+        return fly_fleet(scenario, where, progress, force, on_warning or _warn)
     try:
         res = run_scenario(
             scenario,

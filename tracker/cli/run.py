@@ -39,7 +39,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
             out=out,
             progress=not args.quiet,
             force=args.force,
-            on_warning=lambda line: say(f"uavtrack-sim: warning: {line}", sys.stderr),
+            on_warning=_warn,
         )
         status = ExitStatus.OK
     except FlightError as exc:  # it flew, and did not end as asked: its table still prints
@@ -55,13 +55,18 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return status
 
 
+def _warn(line: str) -> None:
+    """A design warning, said on stderr before the flight."""
+    say(f"uavtrack-sim: warning: {line}", sys.stderr)
+
+
 def _run_fleet(args: argparse.Namespace, scn, out: Path) -> int:
     """A fleet scenario (``vehicles:``), flown by ``tracker.fly`` as a single flight is: its
     table has one row per vehicle."""
     from tracker.api.flight import fly
 
     try:
-        flight = fly(scn, out=out, progress=not args.quiet, force=args.force)
+        flight = fly(scn, out=out, progress=not args.quiet, force=args.force, on_warning=_warn)
         status = ExitStatus.OK
     except FlightError as exc:  # it flew, and did not end as asked: its table still prints
         flight, status = exc.flight, exc.exit_status

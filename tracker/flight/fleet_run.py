@@ -20,7 +20,13 @@ from pathlib import Path
 import numpy as np
 
 from tracker.flight import signals
-from tracker.flight.events import log_analysis, log_fleet_faults, log_setup, saturation_names
+from tracker.flight.events import (
+    log_analysis,
+    log_fleet_faults,
+    log_setup,
+    saturation_names,
+    say_design_warnings,
+)
 from tracker.flight.fleet_summary import FleetSummary, VehicleSummary
 from tracker.flight.outdir import check_out_dir, prepare_out_dir
 from tracker.flight.run import EXIT_FAILED, EXIT_OK, Progress, RunResult
@@ -259,14 +265,18 @@ def run_fleet(
     progress: bool = True,
     force: bool = False,
     keep_samples: bool = False,
+    on_warning=None,
 ) -> RunResult:
     """Fly the fleet ``scn``; with ``out`` write run.mcap and summary.json there (the folder
     locked against another run meanwhile). ``keep_samples``: ``RunResult.samples`` = {id:
-    control-rate columns, "/coordination": the coordination's columns}."""
+    control-rate columns, "/coordination": the coordination's columns}. ``on_warning(line)``:
+    each vehicle's design warnings, its id first, BEFORE the flight (as one vehicle's)."""
     wall0 = time.perf_counter()
     if out is not None:
         check_out_dir(out, force)
     fleet = build_fleet(scn)
+    for v in fleet.vehicles if on_warning is not None else ():
+        say_design_warnings(v.built.design, lambda line, vid=v.id: on_warning(f"{vid}: {line}"))
     lock = prepare_out_dir(out, force) if out is not None else None  # held while it writes
     try:
         return _run(scn, fleet, out, progress, keep_samples, wall0)

@@ -245,7 +245,8 @@ def run_scenario(
         if scn.vehicles is not None:
             from tracker.flight.fleet_run import run_fleet
 
-            return run_fleet(scn, out, progress=progress, force=force, keep_samples=keep_samples)
+            return run_fleet(scn, out, progress=progress, force=force, keep_samples=keep_samples,
+                             on_warning=on_warning)  # fmt: skip
         return _run(scn, out, trap, progress, figure, force, keep_samples, memory_log, on_warning)
 
 
