@@ -12,20 +12,29 @@ and the registry loads them on first use (``importlib.metadata``): each entry po
 to an entry of the registry's type (or a callable returning one) named as its entry point. A
 plug-in that fails to import, loads to something else, or takes a name already registered is a
 ``PluginError`` naming the distribution and the entry point.
+
+Finding the entry points reads every installed distribution's metadata (~5 ms for a hundred):
+the registries share one scan (``_entry_points``), made when the first of them is used, and
+made again only if ``sys.path`` changed since (a plug-in installed into a folder already on the
+path by this same process, after that first use, is not seen).
 """
 
 from __future__ import annotations
 
 import difflib
 import importlib
+import sys
 from collections.abc import Iterator
-from importlib.metadata import EntryPoint, entry_points
 from operator import attrgetter
-from typing import Any, Generic, TypeVar
+from typing import TYPE_CHECKING, Any, Generic, TypeVar
 
 from tracker.errors import UserError
 
+if TYPE_CHECKING:  # importlib.metadata costs ~20 ms to import: only when a registry scans
+    from importlib.metadata import EntryPoint
+
 E = TypeVar("E")
+_SCAN: tuple[tuple[str, ...], Any] | None = None  # (the sys.path scanned, its entry points)
 
 
 class PluginError(UserError):
@@ -124,7 +133,7 @@ class Registry(Generic[E]):
         if self._plugins_loaded:
             return
         self._plugins_loaded = True
-        for ep in sorted(entry_points(group=self.group), key=lambda e: e.name):
+        for ep in sorted(_entry_points(self.group), key=lambda e: e.name):
             try:
                 entry = self._load(ep)
             except PluginError as exc:
@@ -151,6 +160,18 @@ class Registry(Generic[E]):
                 f"{self._origin[entry.name]}"
             )
         return entry
+
+
+def _entry_points(group: str) -> Any:
+    """The entry points of ``group``, from the one scan of the installed distributions that
+    the registries share (made again when ``sys.path`` changed since)."""
+    global _SCAN
+    from importlib.metadata import entry_points
+
+    path = tuple(sys.path)
+    if _SCAN is None or _SCAN[0] != path:
+        _SCAN = (path, entry_points())
+    return _SCAN[1].select(group=group)
 
 
 def _dist(ep: EntryPoint) -> str:

@@ -73,14 +73,21 @@ def _version() -> str:
         return "0+unknown"
 
 
+class _Version(argparse._VersionAction):
+    """``--version``, the version looked up when asked: importing ``importlib.metadata`` would
+    cost every command ~20 ms of its start (``--help``, a one-line error)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        self.version = f"%(prog)s {_version()}"
+        super().__call__(parser, namespace, values, option_string)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = OneLineParser(
         prog="uavtrack-sim",
         description="Trajectory tracking testbench for fixed-wing UAVs (Low, IEEE CCA 2010).",
     )
-    parser.add_argument(
-        "--version", action="version", version=f"%(prog)s {_version()}", help="print the version"
-    )
+    parser.add_argument("--version", action=_Version, help="print the version")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for add in ADDERS:
         add(sub)
