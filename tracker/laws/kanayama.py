@@ -35,23 +35,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from pydantic import Field
-
 from tracker.angles import unwrap_near
-from tracker.config import Frozen
 from tracker.laws.base import Envelope, LawOutput
 from tracker.laws.error import tracking_error
 from tracker.laws.guidance import airspeed_for, bank_for_accel, motion
+from tracker.laws.params import KanayamaParams  # its keys: validated without this module
 from tracker.messages import NavEstimate, PoseMeasurement, ReferencePose, TrackingError
-
-
-class KanayamaParams(Frozen):
-    """``tracker.law: {kind: kanayama, ...}``; None: derived (module docstring)."""
-
-    k_x_per_s: float | None = Field(None, gt=0, le=10)
-    k_y_per_m2: float | None = Field(None, gt=0, le=1)
-    k_psi_per_m: float | None = Field(None, gt=0, le=1)
-    zeta: float = Field(1.0, gt=0, le=2)  # damping of the defaults (Kanayama: critical)
 
 
 def kanayama_commands(

@@ -34,28 +34,16 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from pydantic import Field
-
 from tracker.angles import unwrap_near
-from tracker.config import Frozen
 from tracker.laws.base import Envelope, LawOutput
 from tracker.laws.error import tracking_error
 from tracker.laws.guidance import Motion, bank_for_accel, motion, signed_angle, speed_command
+from tracker.laws.params import L1Params  # its keys: validated without this module
 from tracker.laws.path import PathPoint, ReferencePath
 from tracker.messages import NavEstimate, ReferencePose
 
 CAPTURE_RAD = math.radians(45.0)  # ArduPilot's track capture angle
 L1_MIN_M = 1.0
-
-
-class L1Params(Frozen):
-    """``tracker.law: {kind: l1, ...}``; None: derived from the design (module docstring)."""
-
-    period_s: float | None = Field(None, gt=0, le=600)  # ArduPilot's range is 1-60 s
-    damping: float = Field(1.0 / math.sqrt(2.0), ge=0.3, le=1.0)  # ArduPilot: 0.6-1.0
-    speed_loop: bool = True  # the along-track speed loop; False: V_c = V_r
-    k_s_per_s: float | None = Field(None, gt=0, le=10)  # default: the design's k_x, eq. (26)
-    window_s: float = Field(60.0, gt=0, le=3600)  # path search around the reference time
 
 
 @dataclass(frozen=True, slots=True)

@@ -39,13 +39,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from pydantic import Field
-
 from tracker.angles import unwrap_near
-from tracker.config import Frozen
 from tracker.laws.base import Envelope, LawOutput
 from tracker.laws.error import tracking_error
 from tracker.laws.guidance import Motion, bank_for_accel, motion, speed_command
+from tracker.laws.params import NpfgParams  # its keys: validated without this module
 from tracker.laws.path import PathPoint, ReferencePath
 from tracker.messages import NavEstimate, ReferencePose
 
@@ -53,17 +51,6 @@ AIRSPEED_BUFFER_MPS = 1.5  # PX4's feasibility transition width
 PERIOD_SAFETY_FACTOR = 1.5  # PX4's factor on the period's lower bound
 MIN_RADIUS_M = 0.5  # PX4's smallest effective radius of the path frame
 EPS = 1e-6
-
-
-class NpfgParams(Frozen):
-    """``tracker.law: {kind: npfg, ...}``; None: derived from the design (module docstring)."""
-
-    period_s: float | None = Field(None, gt=0, le=600)
-    damping: float = Field(0.7071, gt=0, le=1.0)  # PX4 constrains it to (0, 1]
-    roll_time_constant_s: float | None = Field(None, ge=0, le=10)  # 0: no lower bound
-    speed_loop: bool = True  # the along-track speed loop; False: V_c = V_r
-    k_s_per_s: float | None = Field(None, gt=0, le=10)  # default: the design's k_x, eq. (26)
-    window_s: float = Field(60.0, gt=0, le=3600)  # path search around the reference time
 
 
 @dataclass(frozen=True, slots=True)

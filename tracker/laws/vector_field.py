@@ -35,30 +35,15 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from pydantic import Field
-
 from tracker.angles import unwrap_near
-from tracker.config import Frozen
 from tracker.laws.base import Envelope, LawOutput
 from tracker.laws.error import tracking_error
 from tracker.laws.guidance import heading_for_course, heading_rate_radps, motion, speed_command
+from tracker.laws.params import VectorFieldParams  # its keys: validated without this module
 from tracker.laws.path import PathPoint, ReferencePath
 from tracker.messages import NavEstimate, ReferencePose
 
 MIN_RADIUS_M = 0.5  # smallest effective radius of the path frame (as NPFG's)
-
-
-class VectorFieldParams(Frozen):
-    """``tracker.law: {kind: vector_field, ...}``; None: derived (module docstring)."""
-
-    chi_inf_rad: float = Field(math.pi / 2, gt=0, le=math.pi / 2)  # Nelson: (0, pi/2]
-    k_path_per_m: float | None = Field(None, gt=0, le=10)
-    # the heading rate of the path's turn to the heading autopilot; None: the scenario's
-    # tracker.turn_rate_feedforward
-    turn_rate_feedforward: bool | None = None
-    speed_loop: bool = True  # the along-track speed loop; False: V_c = V_r
-    k_s_per_s: float | None = Field(None, gt=0, le=10)  # default: the design's k_x, eq. (26)
-    window_s: float = Field(60.0, gt=0, le=3600)  # path search around the reference time
 
 
 def line_course(chi_q_rad: float, cross_m: float, chi_inf_rad: float, k_per_m: float) -> float:

@@ -7,26 +7,26 @@ envelope, the identified bandwidths) to the law object, and what the law declare
 commands bank (``needs_bank``), whether Proposition 2's exponential bound holds for it
 (``prop2_bound``), what it does when the envelope clips its speed (``saturation_note``).
 A law from another package registers through the entry-point group ``uavtrack_sim.laws``
-(``tracker.plugins``; docs/guide/extending.md).
+(``tracker.plugins``; docs/guide/extending.md). The package's own laws are imported by their
+factories, when a flight makes one: validating a scenario needs only their parameters' models
+(``tracker.laws.params``).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from tracker.config import Frozen
-from tracker.laws.base import Envelope, TrackingLaw
-from tracker.laws.design import Design
-from tracker.laws.kanayama import KanayamaParams, make_kanayama
-from tracker.laws.l1 import L1Params, make_l1
-from tracker.laws.low2010 import Gains, Low2010
-from tracker.laws.low2010_wind import Low2010Wind
-from tracker.laws.npfg import NpfgParams, make_npfg
-from tracker.laws.path import ReferencePath
-from tracker.laws.vector_field import VectorFieldParams, make_vector_field
+from tracker.laws.params import KanayamaParams, L1Params, NpfgParams, VectorFieldParams
 from tracker.plugins import Registry
 from tracker.units import HZ_TO_RADPS
+
+if TYPE_CHECKING:  # the laws' own modules: imported by the factories below
+    from tracker.laws.base import Envelope, TrackingLaw
+    from tracker.laws.design import Design
+    from tracker.laws.path import ReferencePath
 
 
 @dataclass(frozen=True)
@@ -120,6 +120,8 @@ class Low2010Params(Frozen):
 
 
 def _make_low2010(params: Frozen, ctx: LawContext) -> TrackingLaw:
+    from tracker.laws.low2010 import Gains, Low2010
+
     return Low2010(Gains(ctx.design.kx, ctx.design.ky), ctx.envelope, ctx.turn_rate_feedforward)
 
 
@@ -139,6 +141,9 @@ class Low2010WindParams(Frozen):
 
 
 def _make_low2010_wind(params: Frozen, ctx: LawContext) -> TrackingLaw:
+    from tracker.laws.low2010 import Gains
+    from tracker.laws.low2010_wind import Low2010Wind
+
     return Low2010Wind(Gains(ctx.design.kx, ctx.design.ky), ctx.envelope, ctx.turn_rate_feedforward)
 
 
@@ -156,22 +161,30 @@ register_law(
 
 
 def _make_l1(p: Frozen, ctx: LawContext) -> TrackingLaw:
+    from tracker.laws.l1 import make_l1
+
     d = ctx.design
     return make_l1(p, ctx.the_path("l1"), ctx.envelope, d.lateral_bw_radps, d.kx)
 
 
 def _make_npfg(p: Frozen, ctx: LawContext) -> TrackingLaw:
+    from tracker.laws.npfg import make_npfg
+
     d, b_psi = ctx.design, HZ_TO_RADPS * ctx.bandwidths_hz[1]
     return make_npfg(p, ctx.the_path("npfg"), ctx.envelope, d.lateral_bw_radps, d.kx, b_psi)
 
 
 def _make_vector_field(p: Frozen, ctx: LawContext) -> TrackingLaw:
+    from tracker.laws.vector_field import make_vector_field
+
     path = ctx.the_path("vector_field")
     d = ctx.design
     return make_vector_field(p, path, ctx.envelope, d.ky, d.kx, ctx.turn_rate_feedforward)
 
 
 def _make_kanayama(p: Frozen, ctx: LawContext) -> TrackingLaw:
+    from tracker.laws.kanayama import make_kanayama
+
     return make_kanayama(p, ctx.envelope, ctx.design.ky, ctx.design.kx)
 
 
