@@ -13,11 +13,7 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from tracker.navigation import ekf
-from tracker.navigation.ekf_design import EkfDesign, manoeuvre_noise
-from tracker.navigation.ekf_nav import ekf_block
 from tracker.navigation.gps import GpsErrors, GpsFaults, GpsNoise, GpsReceiver
-from tracker.navigation.imu import Imu
 from tracker.navigation.raw import FixNav
 from tracker.navigation.sensors import WhiteSensor
 from tracker.navigation.wind import KnownWind, WindEstimator
@@ -28,6 +24,7 @@ from tracker.sim.estimators import estimator_entry
 from tracker.sim.loop import Aircraft, Navigation
 
 if TYPE_CHECKING:  # the scenario is validated above this module; only its type is named here
+    from tracker.navigation.ekf_design import EkfDesign
     from tracker.sim.scenario import Scenario
 
 
@@ -56,7 +53,11 @@ def held_fixes(scn: Scenario, rngs: dict, aircraft: Aircraft) -> Navigation:
 
 
 def ekf_navigation(scn: Scenario, rngs: dict, aircraft: Aircraft) -> Navigation:
-    """``ekf``: the filter of ``tracker.navigation.ekf_nav`` on the aircraft's IMU."""
+    """``ekf``: the filter of ``tracker.navigation.ekf_nav`` on the aircraft's IMU (its
+    modules imported here: a flight without the filter does not pay for them)."""
+    from tracker.navigation.ekf_nav import ekf_block
+    from tracker.navigation.imu import Imu
+
     receiver, heading, airspeed = _sensors(scn, rngs, aircraft)
     period_s = aircraft.ticks_per_step / scn.sim_hz
     imu = Imu(scn.navigation.imu.noise(), period_s, rngs["imu"])
@@ -118,6 +119,9 @@ def gps_faults(scn: Scenario, ticks_per_step: int) -> GpsFaults | None:
 
 def _design(scn: Scenario) -> EkfDesign:
     """The filter designed from the sensors' own noise (and its two assumptions)."""
+    from tracker.navigation import ekf
+    from tracker.navigation.ekf_design import EkfDesign, manoeuvre_noise
+
     nav = scn.navigation
     g, i = nav.gps, nav.imu
     gm = g.model == "gauss_markov"

@@ -14,7 +14,6 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from aircraft.kinematic import KinematicAircraft, inner_loop_tf
 from tracker.laws.base import Envelope
 from tracker.messages import AircraftState, PoseMeasurement
 from tracker.sim.guards import nan_guard
@@ -47,6 +46,8 @@ def build_kinematic(
     scn: Scenario, pose: PoseMeasurement, v0_mps: float, rng: np.random.Generator
 ) -> Plant:
     """Eqs. (1)-(4) with the scenario's inner loops, started settled at the pose."""
+    from aircraft.kinematic import KinematicAircraft, inner_loop_tf  # this kind's own plant
+
     k = scn.kinematic
     ac = KinematicAircraft(
         inner_loop_tf(k.airspeed_bw_hz, k.order, k.zeta, k.delay_s),
