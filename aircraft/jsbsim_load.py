@@ -5,9 +5,9 @@ imported) and its log records go to the ``uavtrack.jsbsim`` Python logger. It wr
 and opens no socket: an aircraft's own ``<output>`` and ``<input>`` directives are removed
 before it is loaded (``_without_io_directives``); inside ``thrust_loss_forces()`` every
 thruster also gets the external force a loss of thrust sets (``aircraft/jsbsim_thrust.py``,
-loaded from a copy then). An unknown name gets "did you mean
-...?". Over 300 lines: the safe loading is one concern (the directives, the notices, the
-console kept clean).
+loaded from a copy then). Where an airframe's files are, and the check that its XML is a
+JSBSim aircraft file (an unknown name gets "did you mean ...?"), are
+``aircraft/airframe_files.py``'s: a scenario checks its aircraft without importing JSBSim.
 """
 
 from __future__ import annotations
@@ -24,15 +24,10 @@ from pathlib import Path
 
 import jsbsim
 
-from aircraft import ENGINE_DIR, MODELS_DIR, SYSTEMS_DIR, our_airframes
+from aircraft.airframe_files import JSBSimError, check_airframe, model_dirs
 from aircraft.jsbsim_thrust import add_thrust_loss_forces
-from tracker.errors import did_you_mean
 
 log = logging.getLogger("uavtrack.jsbsim")
-
-
-class JSBSimError(RuntimeError):
-    """The flight model could not be loaded or driven."""
 
 
 class _ToPythonLogging(jsbsim.FGLogger):
@@ -66,104 +61,6 @@ class _ToPythonLogging(jsbsim.FGLogger):
 
 
 _logger = _ToPythonLogging()
-
-
-def resolve_model(aircraft: str) -> tuple[str, Path | None]:
-    """(model name, its aircraft directory or None) for our airframe, a bundled one, or an
-    XML path. A path must follow JSBSim's layout, ``ROOT/aircraft/NAME/NAME.xml``: its engines
-    and systems are then looked for in ``ROOT/engine`` and ``ROOT/systems``."""
-    path = Path(aircraft)
-    if aircraft.endswith(".xml"):
-        if not path.is_file():
-            raise JSBSimError(f"aircraft file {aircraft} does not exist")
-        if path.parent.name != path.stem:
-            raise JSBSimError(
-                f"aircraft file {aircraft}: JSBSim's layout is ROOT/aircraft/NAME/NAME.xml "
-                f"(its folder is named {path.parent.name!r}, the file {path.name!r})"
-            )
-        return path.stem, path.resolve().parent.parent
-    if aircraft in our_airframes():
-        return aircraft, MODELS_DIR
-    bundled = Path(jsbsim.get_default_root_dir()) / "aircraft" / aircraft / f"{aircraft}.xml"
-    if bundled.is_file():
-        return aircraft, None
-    near = did_you_mean(aircraft, [*our_airframes(), *os.listdir(bundled.parents[1]), "kinematic"])
-    raise JSBSimError(
-        f"unknown aircraft {aircraft!r}{near}: not one of ours ({', '.join(our_airframes())}), "
-        "not a bundled JSBSim aircraft, not an .xml path"
-    )
-
-
-def model_dirs(aircraft: str) -> tuple[str, Path, Path, Path]:
-    """(model name, aircraft, engine and systems directories) of ours, a bundled aircraft
-    (JSBSim's own engines and systems) or an XML path (``ROOT/engine``, ``ROOT/systems``
-    beside its ``ROOT/aircraft``, or ours when it has none)."""
-    model, models_dir = resolve_model(aircraft)
-    root = Path(jsbsim.get_default_root_dir())
-    if models_dir is None:
-        return model, root / "aircraft", root / "engine", root / "systems"
-    if models_dir == MODELS_DIR:
-        return model, models_dir, ENGINE_DIR, SYSTEMS_DIR
-    top = models_dir.parent
-    engine_dir, systems_dir = top / "engine", top / "systems"
-    return (
-        model,
-        models_dir,
-        engine_dir if engine_dir.is_dir() else ENGINE_DIR,
-        systems_dir if systems_dir.is_dir() else SYSTEMS_DIR,
-    )
-
-
-def aircraft_xml(aircraft: str) -> Path:
-    """The aircraft's own XML file."""
-    model, models_dir, _, _ = model_dirs(aircraft)
-    return models_dir / model / f"{model}.xml"
-
-
-def has_actuator_hysteresis(aircraft: str) -> bool:
-    """Whether an FCS actuator of the aircraft file has a ``<hysteresis_width>`` (free play:
-    its position then depends on the way it was reached, see ``aircraft/trim.py``)."""
-    try:
-        top = ET.parse(aircraft_xml(aircraft)).getroot()
-    except (OSError, ET.ParseError):
-        return False
-    return any(a.find("hysteresis_width") is not None for a in top.iter("actuator"))
-
-
-def has_retractable_gear(aircraft: str) -> bool:
-    """Whether a landing-gear unit of the aircraft file is retractable (flown up: a gear left
-    down is the drag of a landing approach, measured on the OV10: 90 % throttle then holds
-    only 65 m/s)."""
-    try:
-        top = ET.parse(aircraft_xml(aircraft)).getroot()
-    except (OSError, ET.ParseError):
-        return False
-    return any((r.text or "").strip() == "1" for r in top.iter("retractable"))
-
-
-def airframe_facts(aircraft: str) -> tuple[bool, bool]:
-    """(an actuator has free play, a gear unit is retractable), from the aircraft file."""
-    return has_actuator_hysteresis(aircraft), has_retractable_gear(aircraft)
-
-
-def check_airframe(aircraft: str) -> Path:
-    """The aircraft's XML file, after checking that it resolves (``resolve_model``) and is a
-    JSBSim aircraft file: well-formed XML (expat: no external entity is fetched, an entity
-    expansion bomb is refused) whose root is ``<fdm_config>``. JSBSimError, one line naming
-    the file, otherwise. Cheap: a scenario's ``aircraft`` key is checked at load."""
-    xml = aircraft_xml(aircraft)
-    try:
-        top = ET.parse(xml).getroot()
-    except ET.ParseError as exc:
-        raise JSBSimError(f"aircraft file {xml}: not a JSBSim aircraft file ({exc})") from None
-    except OSError as exc:
-        raise JSBSimError(f"aircraft file {xml}: cannot read ({exc.strerror})") from None
-    if top.tag != "fdm_config":
-        raise JSBSimError(
-            f"aircraft file {xml}: not a JSBSim aircraft file (its root element is "
-            f"<{top.tag}>, not <fdm_config>)"
-        )
-    return xml
 
 
 @contextmanager

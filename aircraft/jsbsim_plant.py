@@ -30,10 +30,11 @@ import math
 import numpy as np
 
 from aircraft import DEFAULT_AIRCRAFT
+from aircraft.airframe_files import airframe_facts
 from aircraft.geo import DEFAULT_ORIGIN, EARTH_RATE_RADPS, Origin, ned_to_body
 from aircraft.jsbsim_atmosphere import Gust, Schedule, Shear, follow_shear
 from aircraft.jsbsim_engines import Engines
-from aircraft.jsbsim_load import JSBSimError, airframe_facts, load_fdm
+from aircraft.jsbsim_load import JSBSimError, load_fdm
 from aircraft.jsbsim_props import (
     INTEGRATOR_NONE,
     PROPS,

@@ -22,10 +22,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from aircraft.jsbsim_plant import JSBSimPlant
+if TYPE_CHECKING:  # SettleSpec is part of a profile, validated without JSBSim
+    from aircraft.jsbsim_plant import JSBSimPlant
 
 NOISE_FRACTION = 1e-3  # a change below this share of the tolerance is round-off, not a trend
 

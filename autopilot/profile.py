@@ -184,7 +184,7 @@ def write_identified(
 
 def airframe_record(aircraft: str) -> AirframeRecord:
     """The record of ``aircraft`` (ours, a bundled JSBSim name or an XML path) as it is now."""
-    from aircraft.jsbsim_load import aircraft_xml
+    from aircraft.airframe_files import aircraft_xml
 
     xml = Path(aircraft_xml(aircraft))
     return AirframeRecord(name=xml.stem, xml_sha256=hashlib.sha256(xml.read_bytes()).hexdigest())
@@ -202,7 +202,7 @@ def airframe_mismatch(profile, aircraft: str) -> str | None:
         return f"it was made for the airframe {rec.name!r}, not {now.name!r}"
     if now.xml_sha256 == rec.xml_sha256:
         return None
-    from aircraft.jsbsim_load import aircraft_xml
+    from aircraft.airframe_files import aircraft_xml
 
     if f"{DERIVED_MARK}{rec.xml_sha256}" in Path(aircraft_xml(aircraft)).read_text(
         errors="replace"

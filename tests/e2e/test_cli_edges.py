@@ -111,7 +111,7 @@ def test_identify_refuses_a_figure_format_before_identifying(capsys, tmp_path, n
 
 
 def test_tune_never_writes_over_the_airframe_it_reads(capsys, tmp_path):
-    from aircraft.jsbsim_load import check_airframe
+    from aircraft.airframe_files import check_airframe
 
     src = check_airframe("c172x")
     root = tmp_path / "aircraft" / "c172x"

@@ -42,7 +42,7 @@ def inner_loops(scn, rule: RulePoint) -> tuple[InnerLoop, InnerLoop, str]:
             g = inner_loop_tf(bw, k.order, k.zeta, 0.0)
             loops.append(InnerLoop(tuple(g.num[0][0]), tuple(g.den[0][0]), k.delay_s))
         return loops[0], loops[1], f"kinematic inner loops (order {k.order})"
-    from tracker.sim.plant_jsbsim import load_scenario_profile
+    from tracker.sim.jsbsim_checks import load_scenario_profile
 
     pts = load_scenario_profile(scn).identified_points
     fitted = [p for p in pts if p.airspeed_model is not None and p.heading_model is not None]

@@ -17,7 +17,7 @@ EXIT_MISSED = 1  # a profile whose loops miss their targets, written but not acc
 def _cmd_tune(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
-    from aircraft.jsbsim_load import JSBSimError, check_airframe
+    from aircraft.airframe_files import JSBSimError, check_airframe
     from aircraft.trim import TrimError
     from autopilot.identify.report import refuse_package_path
     from autopilot.tune.design import DesignError

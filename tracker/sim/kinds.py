@@ -90,8 +90,8 @@ AIRFRAMES = AIRCRAFT.register(
         "tracker.sim.plant_jsbsim:build_jsbsim",
         "a JSBSim airframe flown by an autopilot kind from its profile, trimmed at the start",
         acts_on=frozenset(KIND_KEYS.keys() - {"kinematic"}),
-        check_name="tracker.sim.plant_jsbsim:check_airframe_name",
-        load_profile="tracker.sim.plant_jsbsim:load_scenario_profile",
+        check_name="tracker.sim.jsbsim_checks:check_airframe_name",
+        load_profile="tracker.sim.jsbsim_checks:load_scenario_profile",
         faults=frozenset({"actuator", "engine", "gps", "airspeed", "gust", "wind"}),
         fault_target="aircraft.jsbsim_faults:jsbsim_target",
     )

@@ -1,7 +1,8 @@
 """The JSBSim aircraft kind of the registry (``tracker.sim.kinds``): an airframe flown by an
 autopilot kind (``autopilot.kinds``: the Python loops of its profile, or the airframe's own
 JSBSim autopilot), trimmed at the pose in the wind. Its profile is loaded once, when the
-scenario is validated (``load_scenario_profile``), and the build reads it from the scenario.
+scenario is validated (``tracker.sim.jsbsim_checks``, without JSBSim), and the build reads it
+from the scenario.
 
 The bandwidths the tracking gains are designed from (``gains: auto``) are the LOWEST the
 profile's identified points give over the airspeeds the reference actually uses, V_r from its
@@ -20,16 +21,14 @@ from __future__ import annotations
 
 import contextlib
 import math
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from aircraft.geo import Origin
-from aircraft.jsbsim_load import JSBSimError, check_airframe, held_notices, thrust_loss_forces
+from aircraft.jsbsim_load import JSBSimError, held_notices, thrust_loss_forces
 from aircraft.trim import TrimError
-from autopilot.kinds import AUTOPILOTS, make_aircraft
-from autopilot.profile import load_profile
+from autopilot.kinds import make_aircraft
 from tracker.laws.base import Envelope
 from tracker.laws.feasibility import reference_demand
 from tracker.messages import PoseMeasurement
@@ -39,41 +38,6 @@ from tracker.sim.plants import Plant
 
 if TYPE_CHECKING:  # the scenario is validated above this module; only its type is named here
     from tracker.sim.scenario import Scenario
-
-
-def check_airframe_name(aircraft: str) -> None:
-    """The airframe resolves and its file is readable JSBSim XML (ValueError otherwise)."""
-    try:
-        check_airframe(aircraft)
-    except JSBSimError as exc:
-        raise ValueError(str(exc)) from None
-
-
-def load_scenario_profile(scn: Scenario):
-    """The scenario's autopilot profile (its ``profile`` key, else the airframe's own for its
-    ``autopilot``), of the kind that autopilot needs; ScenarioError naming ``profile``."""
-    kind = AUTOPILOTS.get(scn.autopilot)
-    path = Path(scn.profile) if scn.profile else kind.profile_path(scn.aircraft)
-    if not path.is_file():
-        raise ScenarioError(
-            f"profile: no {scn.autopilot} autopilot profile for {scn.aircraft!r} ({path})"
-        )
-    try:
-        prof = load_profile(path)
-    except ValueError as exc:
-        raise ScenarioError(f"profile: {str(exc).splitlines()[0]}") from None
-    if prof.kind != kind.name:
-        raise ScenarioError(
-            f"profile: {path} is a profile of kind {prof.kind!r}; autopilot: {scn.autopilot} "
-            f"needs one of kind {scn.autopilot!r}"
-        )
-    from autopilot.profile_check import ProfileMismatch, check_profile
-
-    try:  # made for this airframe? (a warning, once, when flown anyway or poorly tuned)
-        check_profile(prof, path, scn.aircraft, scn.profile_check)
-    except ProfileMismatch as exc:
-        raise ScenarioError(str(exc)) from None
-    return prof
 
 
 def used_airspeeds(scn: Scenario, env: Envelope) -> tuple[float, float]:
