@@ -16,7 +16,8 @@ from tests.helpers.fleet import FLEET, V_R, fleet, fly, spread
 from tracker.flight.run import run_scenario
 from tracker.sim.fleet import build_fleet, fly_fleet
 from tracker.sim.fleet_scenario import vehicle_scenarios
-from tracker.sim.scenario import ScenarioError, _set_dotted, load_scenario
+from tracker.sim.overrides import set_dotted
+from tracker.sim.scenario import ScenarioError, load_scenario
 
 
 @pytest.fixture(scope="module")
@@ -144,7 +145,7 @@ def test_given_one_vehicle_that_diverges_when_flying_then_only_its_flight_ends()
 def test_given_bad_fleet_keys_when_loaded_then_one_line_names_the_key(tmp_path, change, message):
     raw = copy.deepcopy(FLEET)
     for k, v in change.items():
-        _set_dotted(raw, k, v)
+        set_dotted(raw, k, v)
     p = tmp_path / "f.yaml"
     p.write_text(json.dumps(raw))
     with pytest.raises(ScenarioError, match=message.replace("(", r"\(")) as e:

@@ -8,7 +8,8 @@ from __future__ import annotations
 import copy
 
 from tracker.flight.run import run_scenario
-from tracker.sim.scenario import Scenario, _set_dotted
+from tracker.sim.overrides import set_dotted
+from tracker.sim.scenario import Scenario
 
 V_R = 30.0  # near the kinematic aircraft's 35 m/s ceiling: 300 m cannot be made up in 40 s
 LINE = {"segments": [{"duration_s": 40, "v_r_mps": V_R}]}
@@ -45,7 +46,7 @@ FLEET = {
 def fleet(changes: dict | None = None) -> Scenario:
     raw = copy.deepcopy(FLEET)
     for k, v in (changes or {}).items():
-        _set_dotted(raw, k, v)
+        set_dotted(raw, k, v)
     return Scenario.model_validate(raw)
 
 

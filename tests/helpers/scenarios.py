@@ -10,7 +10,8 @@ import numpy as np
 from tracker.flight.run import run_scenario
 from tracker.messages import AircraftState, AutopilotCommand
 from tracker.sim.build import Built
-from tracker.sim.scenario import Scenario, _set_dotted
+from tracker.sim.overrides import set_dotted
+from tracker.sim.scenario import Scenario
 
 # a straight, trimmed flight north-east at 25 m/s from the reference start, no noise
 STRAIGHT = {
@@ -40,7 +41,7 @@ def scenario(base: dict, changes: dict | None = None) -> Scenario:
     raw = copy.deepcopy(base)
     changes = changes or {}
     for key, value in changes.items():
-        _set_dotted(raw, key, value)
+        set_dotted(raw, key, value)
     if "duration_s" in changes and "t_settle_s" not in changes:
         raw["t_settle_s"] = min(raw["t_settle_s"], 0.5 * raw["duration_s"])
     return Scenario.model_validate(raw)

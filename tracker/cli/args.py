@@ -32,7 +32,7 @@ def add_set_argument(p: argparse.ArgumentParser) -> None:
 
 def parse_overrides(items: list[str]) -> list[tuple[str, object]]:
     """``--set`` words as (dotted key, YAML value) pairs; ScenarioError on a malformed one."""
-    from tracker.sim.scenario import parse_overrides as parse  # not at start-up: pydantic
+    from tracker.sim.overrides import parse_overrides as parse  # not at start-up: yaml
 
     return parse(items)
 

@@ -18,12 +18,16 @@ if TYPE_CHECKING:  # the parser imports this module: the flight's modules only t
 
 def _cmd_run(args: argparse.Namespace) -> int:
     # the scenario is read before the flight's modules are imported: a bad one is refused
-    # without importing JSBSim, the log writer or the figure's helper
-    from tracker.api.scenarios import load_scenario
+    # without importing JSBSim, the log writer or the figure's helper; a mistyped file name or
+    # --set before the scenario's models are built
+    from tracker.api.scenario_files import existing_file
 
     if args.out is not None and not args.out.strip():
         raise UserError("--out: an empty path (give a folder, or leave --out out for the default)")
     overrides = parse_overrides(args.set) + ([("seed", args.seed)] if args.seed is not None else [])
+    existing_file(args.scenario)
+    from tracker.api.scenarios import load_scenario
+
     scn = load_scenario(args.scenario, overrides)
     out = Path(args.out) if args.out else Path("runs") / Path(args.scenario).stem
     if scn.vehicles is not None:  # a fleet: one row per vehicle

@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-from tracker.config import one_line
-from tracker.errors import UserError
+from tracker.errors import UserError, one_line
 
 
 class ScenarioError(UserError, ValueError):

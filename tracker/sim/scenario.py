@@ -5,29 +5,21 @@ integer division of the sim rate, and f_s a natural multiple of f_c (eq. 29): ch
 A malformed scenario raises ``ScenarioError`` with one line naming the key and the reason.
 The aircraft's kind (``tracker.sim.kinds``) says which keys act on it and how its name is
 checked; a kind that flies an autopilot has its profile loaded here, once, and the build reads
-it (``Scenario.autopilot_profile``). Over 300 lines: the scenario's cross-key checks, the
-overrides and the loader belong together (one way to a ``Scenario``).
+it (``Scenario.autopilot_profile``). The overrides (``--set``) are ``tracker.sim.overrides``:
+parsed without pydantic, so a malformed one is refused before any model is built.
 """
 
 from __future__ import annotations
 
 import copy
-import re
 from collections.abc import Mapping
 from pathlib import Path
 
-import yaml
 from pydantic import Field, PrivateAttr, ValidationError, field_validator, model_validator
 
 from aircraft import DEFAULT_AIRCRAFT
 from autopilot.kinds import AUTOPILOTS
-from tracker.config import (
-    Frozen,
-    dump_yaml,
-    first_error,
-    load_yaml,
-    read_config_mapping,
-)
+from tracker.config import Frozen, dump_yaml, first_error, read_config_mapping
 from tracker.plugins import resolve
 from tracker.rates import Rates, integer_ratio
 from tracker.reference.generator import Segment
@@ -39,6 +31,7 @@ from tracker.sim.fleet_sections import MAX_VEHICLES, CoordinationSpec, VehicleSp
 from tracker.sim.kinds import KIND_KEYS, aircraft_kind
 from tracker.sim.mission_spec import TrajectorySpec
 from tracker.sim.nav_sections import NavigationSpec
+from tracker.sim.overrides import parse_overrides, set_dotted  # noqa: F401  (its name here too)
 from tracker.sim.sections import (
     ALTITUDE_MAX_M,
     MAX_DURATION_S,
@@ -245,54 +238,6 @@ class Scenario(Frozen):
         return dump_yaml(self.model_dump(mode="json"), sort_keys=False)
 
 
-def _set_dotted(raw: dict, dotted: str, value) -> None:
-    """Set ``raw[a][b]...`` from ``a.b...``; ScenarioError naming the key when a part is not a
-    section, an index is not a whole number or is out of range."""
-    keys = dotted.split(".")
-    node = raw
-    for i, k in enumerate(keys):
-        last = i == len(keys) - 1
-        where = ".".join(keys[: i + 1])
-        if isinstance(node, list):
-            if not re.fullmatch(r"-?[0-9]+", k):
-                raise ScenarioError(f"--set {dotted}: {where}: a list index must be an integer")
-            j = int(k)
-            if not -len(node) <= j < len(node):
-                raise ScenarioError(
-                    f"--set {dotted}: {where}: index {j} out of range (the list has "
-                    f"{len(node)} item{'s' * (len(node) != 1)})"
-                )
-            if last:
-                node[j] = value
-            else:
-                node = node[j]
-        elif isinstance(node, dict):
-            if last:
-                node[k] = value
-            else:
-                if node.get(k) is None:  # absent, or a section left empty (``wind:``)
-                    node[k] = {}
-                node = node[k]
-        else:
-            parent = ".".join(keys[:i]) or dotted
-            raise ScenarioError(f"--set {dotted}: {parent} is a value, not a section")
-
-
-def parse_overrides(items: list[str]) -> list[tuple[str, object]]:
-    out = []
-    for item in items:
-        key, sep, value = item.partition("=")
-        key = key.strip()
-        if not sep or not key or any(not part for part in key.split(".")):
-            raise ScenarioError(f"--set {item}: expected dotted.key=value")
-        try:
-            out.append((key, load_yaml(value)))
-        except yaml.YAMLError as exc:
-            why = getattr(exc, "problem", None) or "not a YAML value"
-            raise ScenarioError(f"--set {key}: {value!r} is not a YAML value ({why})") from None
-    return out
-
-
 def load_scenario(
     source: str | Path | Mapping, overrides: list[tuple[str, object]] = ()
 ) -> Scenario:
@@ -310,7 +255,7 @@ def load_scenario(
         except ValueError as exc:
             raise ScenarioError(str(exc)) from None
     for key, value in overrides:
-        _set_dotted(raw, key, value)
+        set_dotted(raw, key, value)
     try:
         scn = Scenario.model_validate(raw)
     except ValidationError as exc:
