@@ -81,7 +81,7 @@ def test_validating_a_scenario_imports_no_flight_model():
 
 
 def test_the_first_step_imports_only_the_blocks_it_flies():
-    """The bench's start-up (``tracker.bench.closed_loop._first_step_s``): a JSBSim flight of
+    """The bench's start-up (``tracker.bench.start_up.first_step``): a JSBSim flight of
     low2010 with estimator none, built and stepped once, imports no other law, no EKF, no
     kinematic aircraft."""
     mods = _modules(

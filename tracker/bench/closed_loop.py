@@ -8,11 +8,12 @@ Interleaved (a, b, c, k, a, b, c, k, ...) and repeated. On a shared machine
 interference only ever slows a repeat, so the rates are the best of the repeats and b/a, c/a
 their ratios; the median of each repeat's own ratio is printed beside them. Also: MCAP bytes
 per simulated second, the peak RSS of this process, the time from process start to the first
-simulated step, whole runs end to end (``tracker.bench.end_to_end``: the marginal cost per
-simulated second against bare JSBSim, the fixed cost, the share after the flight, and the peak
-RSS of each process of a 500 s run: the flight, the MCAP writer, the fig5 helper, each its own,
-see ``tracker.peak_rss``), and a fixed Python loop's time to read it all against. Nothing here
-asserts a time: the figures are printed.
+simulated step and its phases (``tracker.bench.start_up``), whole runs end to end
+(``tracker.bench.end_to_end``: the marginal cost per simulated second against bare JSBSim,
+the fixed cost, the share after the flight, and the peak RSS of each process of a 500 s run:
+the flight, the MCAP writer, the fig5 helper, each its own, see ``tracker.peak_rss``), and a
+fixed Python loop's time to read it all against. Nothing here asserts a time: the figures
+are printed.
 """
 
 from __future__ import annotations
@@ -21,35 +22,16 @@ import json
 import math
 import os
 import statistics
-import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
 
 from aircraft import DEFAULT_AIRCRAFT
 from tracker import peak_rss
-from tracker.bench import EXTRA, bounded, end_to_end, loops, nav_cost
+from tracker.bench import EXTRA, bounded, end_to_end, loops, nav_cost, start_up
 
 SCENARIO = loops.SCENARIO
 FAST_AUTOPILOT_HZ = 40.0  # shows what the Python autopilot's rate costs
-
-
-def _first_step_s() -> float:
-    """Wall time from process start to the first simulated step (a fresh interpreter)."""
-    code = (
-        "import time, sys; t0 = float(sys.argv[1])\n"
-        "from tracker.sim.build import build\n"
-        "from tracker.sim.scenario import load_scenario\n"
-        f"b = build(load_scenario({str(SCENARIO)!r}))\n"
-        "from tracker.messages import AutopilotCommand as C\n"
-        "b.aircraft.step(C(25.0, 0.0, 300.0))\n"
-        "print(time.time() - t0)\n"
-    )
-    out = subprocess.run(
-        [sys.executable, "-c", code, repr(time.time())], capture_output=True, text=True, check=True
-    )
-    return float(out.stdout.strip())
 
 
 def _end_to_end_s(duration_s: float) -> tuple[float, dict[str, float]]:
@@ -111,7 +93,7 @@ def bench(seconds: float = 500.0, repeats: int = 7, long_run: bool = False) -> d
         "ratio_c_over_a_paired_median": paired(c),
         "mcap_bytes_per_sim_s": med(bytes_per_s),  # the same every repeat (same seed)
         "peak_rss_mb_this_process": _mb(peak_rss.peak_rss_kb()),
-        "start_to_first_step_s": _first_step_s(),
+        **start_up.first_step(SCENARIO),
     }
     res.update(end_to_end.end_to_end(max(a)))  # the 500 s and 1500 s runs, end to end
     if long_run:
@@ -175,7 +157,7 @@ def print_report(res: dict) -> None:
         *(nav_cost.rows(res) + _path_cost().rows(res)),
         ("MCAP bytes per simulated s", f"{res['mcap_bytes_per_sim_s']:,.0f}"),
         ("peak RSS (this process)", f"{res['peak_rss_mb_this_process']:.0f} MB"),
-        ("process start -> first step", f"{res['start_to_first_step_s']:.2f} s"),
+        ("process start -> first step", start_up.text(res)),
         ("machine: 5M-step Python loop", f"{res['python_loop_5M_s']:.2f} s"),
         *end_to_end.rows(res),
     ]
