@@ -13,7 +13,17 @@ $(STAMP): pyproject.toml setup.py tracker/navigation/_ekfc.c autopilot/_apc.c
 	$(BIN)/python -m pip install --quiet -e ".[dev,docs]"
 	touch $(STAMP)
 
-demo: $(STAMP)
+# The package's bytecode, as a regular (wheel) install has it: an editable install gets none
+# from pip, and under PYTHONDONTWRITEBYTECODE no import writes it, so every process (each test's
+# subprocess, the bench's start-up) would compile every module it imports from source (~60 ms
+# before a first step). compileall rewrites only what changed since.
+BYTECODE := $(VENV)/.bytecode
+SOURCES := $(shell find tracker autopilot aircraft -name '*.py' 2>/dev/null)
+$(BYTECODE): $(STAMP) $(SOURCES)
+	$(BIN)/python -m compileall -q tracker autopilot aircraft
+	touch $(BYTECODE)
+
+demo: $(STAMP) $(BYTECODE)
 	$(BIN)/uavtrack-sim scenarios/low2010_auto.yaml --out runs/demo --force
 
 lint: $(STAMP)
@@ -26,11 +36,11 @@ lint: $(STAMP)
 docs: $(STAMP)
 	$(BIN)/sphinx-build -W --keep-going -q -b html docs build/docs
 
-test: lint docs
+test: lint docs $(BYTECODE)
 	$(BIN)/python -m pytest -q -n auto --dist loadfile
 
 # the unit tier alone (pure numerics, no JSBSim flight): under a minute
-test-fast: $(STAMP)
+test-fast: $(STAMP) $(BYTECODE)
 	$(BIN)/python -m pytest -q tests/unit
 
 format: $(STAMP)
@@ -39,3 +49,4 @@ format: $(STAMP)
 
 clean:
 	rm -rf $(VENV) runs build *.egg-info tracker/navigation/*.so autopilot/*.so docs/reference/_generated
+	find tracker autopilot aircraft -name __pycache__ -type d -prune -exec rm -rf {} +
