@@ -6,9 +6,10 @@ field, not with ``==`` across types (a NamedTuple equals any tuple with the same
 
 Frames: x north, y east in metres from the scenario origin; heading psi clockwise from north,
 exactly the paper's eqs. (1)-(2).
-"""
 
-from __future__ import annotations
+No ``from __future__ import annotations`` here: a NamedTuple's string annotations are each
+compiled by ``typing`` when its class is made (~100 of them, every process), its real ones not.
+"""
 
 import math
 from typing import NamedTuple
