@@ -198,11 +198,11 @@ BAD = [
 
 @pytest.mark.parametrize(("changes", "names"), [c[1:] for c in BAD], ids=[c[0] for c in BAD])
 def test_a_bad_fleet_event_is_one_line_exit_2_naming_the_key(capsys, tmp_path, changes, names):
-    from tracker.sim.scenario import _set_dotted
+    from tracker.sim.overrides import set_dotted
 
     raw = json.loads(json.dumps(FLEET))
     for k, v in changes.items():
-        _set_dotted(raw, k, v)
+        set_dotted(raw, k, v)
     p = tmp_path / "fleet.yaml"
     p.write_text(json.dumps(raw))
     out = tmp_path / "out"

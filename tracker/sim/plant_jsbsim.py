@@ -34,6 +34,10 @@ from tracker.laws.feasibility import reference_demand
 from tracker.messages import PoseMeasurement
 from tracker.sim.errors import ScenarioError
 from tracker.sim.guards import FlightGuard, GuardLimits
+from tracker.sim.jsbsim_checks import (  # noqa: F401  (their names here before they moved)
+    check_airframe_name,
+    load_scenario_profile,
+)
 from tracker.sim.plants import Plant
 
 if TYPE_CHECKING:  # the scenario is validated above this module; only its type is named here

@@ -47,6 +47,7 @@ from tracker.sim.sections import (
     WindSpec,
 )
 
+_set_dotted = set_dotted  # its name before tracker.sim.overrides (tests in flight import it)
 MAX_TICKS = 10_000_000  # duration_s * sim_hz: 23 h at 120 Hz; the loop is Python, per tick
 MAX_SAMPLES = 2_000_000  # duration_s * fc_hz or fs_hz: the samples held in memory
 MAX_SEED = 2**53  # exact in JSON and in a float
