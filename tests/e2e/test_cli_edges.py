@@ -127,3 +127,22 @@ def test_tune_never_writes_over_the_airframe_it_reads(capsys, tmp_path):
 def test_replay_refuses_an_empty_path_instead_of_reading_the_current_folder(capsys, argv):
     res = cli_here(capsys, *argv)
     assert_bad_input(res, "empty path")
+
+
+@pytest.mark.jsbsim
+def test_a_log_rate_that_is_not_whole_aircraft_steps_is_refused_for_a_flight_and_a_fleet(
+    capsys, tmp_path
+):
+    """log.state_hz = 40 Hz on the aerosonde's 20 Hz step: one vehicle's run and a fleet's
+    are refused alike, naming the key and the step rate, nothing flown."""
+    from tests.helpers.fleet import CIRCLES
+    from tracker.flight.run import run_scenario
+    from tracker.sim.scenario import ScenarioError, load_scenario
+
+    sets = ("log.state_hz=40", "duration_s=20", "t_settle_s=0")
+    res = cli_here(capsys, "run", ROOT / "scenarios" / "low2010_auto.yaml", "--out",
+                   tmp_path / "one", "--quiet", "--set", *sets)  # fmt: skip
+    assert_bad_input(res, "log: state_hz", "(20 Hz)", nothing_at=tmp_path / "one")
+    fleet = load_scenario({**CIRCLES, "log": {"state_hz": 40}})
+    with pytest.raises(ScenarioError, match=r"log: state_hz and pose_hz .* \(20 Hz\)"):
+        run_scenario(fleet, tmp_path / "fleet", progress=False)

@@ -29,7 +29,7 @@ from tracker.flight.events import (
 )
 from tracker.flight.fleet_summary import FleetSummary, VehicleSummary
 from tracker.flight.outdir import check_out_dir, prepare_out_dir
-from tracker.flight.run import EXIT_FAILED, EXIT_OK, Progress, RunResult
+from tracker.flight.run import EXIT_FAILED, EXIT_OK, Progress, RunResult, log_every
 from tracker.log.fleet_log import FleetLogger
 from tracker.log.writer import LogWriterError
 from tracker.sim.fleet import COMPLETED, CoordinationSample, Fleet, build_fleet, fly_fleet
@@ -41,7 +41,7 @@ from tracker.sim.fleet_metrics import (
     min_separation,
 )
 from tracker.sim.metrics import BankRecorder, Recorder, analyse
-from tracker.sim.scenario import Scenario, ScenarioError
+from tracker.sim.scenario import Scenario
 
 log = logging.getLogger("uavtrack.fleet")
 
@@ -64,18 +64,6 @@ class CoordinationRecorder:
             "lag_s": np.array([c.lag_s for c in s]),
             "alive": np.array([c.alive for c in s]),
         }
-
-
-def _log_every(scn: Scenario, block: int) -> tuple[int, int]:
-    """Ticks between /<id>/aircraft/state and /<id>/aircraft/pose samples (whole steps)."""
-    state_every = round(scn.sim_hz / (scn.log.state_hz or scn.sim_hz / block))
-    pose_every = round(scn.sim_hz / scn.log.pose_hz)
-    if state_every % block or pose_every % block:
-        raise ScenarioError(
-            f"log: state_hz and pose_hz must divide the aircraft's step rate "
-            f"({scn.sim_hz / block:g} Hz)"
-        )
-    return state_every, pose_every
 
 
 @dataclass
@@ -106,7 +94,7 @@ def _observe(fleet: Fleet, out: Path | None) -> _Observed:
             bank = BankRecorder(vs.sim_hz, round(vs.duration_s * vs.sim_hz / block) + 2)
         v.observers = [rec] + ([bank] if bank else [])
         if obs.logger is not None:
-            view = obs.logger.vehicle(v.id, *_log_every(vs, block), vs.altitude_m)
+            view = obs.logger.vehicle(v.id, *log_every(vs, block), vs.altitude_m)
             log_setup(view, vs, b)
             v.observers.append(view)
             obs.views.append(view)

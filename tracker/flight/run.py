@@ -60,16 +60,17 @@ class RunResult:
     log_bytes: bytes | None = None  # the finalised run.mcap held in memory (``memory_log``)
 
 
-def _log_every(scn: Scenario, b: Built) -> tuple[int, int]:
-    """Sim ticks between /aircraft/state samples and between /aircraft/pose samples: both
-    whole aircraft steps (the state exists only there)."""
-    rates, block = scn.rates, b.aircraft.ticks_per_step
-    state_every = round(rates.sim_hz / (scn.log.state_hz or rates.sim_hz / block))
-    pose_every = round(rates.sim_hz / scn.log.pose_hz)
+def log_every(scn: Scenario, block: int) -> tuple[int, int]:
+    """Sim ticks between /aircraft/state samples and between /aircraft/pose samples (a fleet
+    vehicle's /<id>/... too) for an aircraft stepping every ``block`` ticks: both whole
+    aircraft steps (the state exists only there)."""
+    sim_hz = scn.rates.sim_hz
+    state_every = round(sim_hz / (scn.log.state_hz or sim_hz / block))
+    pose_every = round(sim_hz / scn.log.pose_hz)
     if state_every % block or pose_every % block:
         raise ScenarioError(
             f"log: state_hz and pose_hz must divide the aircraft's step rate "
-            f"({rates.sim_hz / block:g} Hz)"
+            f"({sim_hz / block:g} Hz)"
         )
     return state_every, pose_every
 
@@ -257,7 +258,7 @@ def _run(
     if out is not None:
         check_out_dir(out, force)
     b = build(scn)
-    state_every, pose_every = _log_every(scn, b)
+    state_every, pose_every = log_every(scn, b.aircraft.ticks_per_step)
     events.say_design_warnings(b.design, on_warning)
     lock = prepare_out_dir(out, force) if out is not None else None
     try:
